@@ -1,0 +1,28 @@
+# The solver library: geometry, scene model and validation, particles and physics.
+# Depends on Eigen (and later HDF5, OpenMP) only: never on protobuf, gRPC or SQLite.
+add_library(landslide_solver STATIC
+  geometry/polygon.cpp
+  scene/checker.cpp
+  scene/estimate.cpp
+  scene/particle_layout.cpp
+  scene/still_water.cpp
+  scene/validate.cpp
+  scene/validate_geometry.cpp
+  scene/validate_materials.cpp
+)
+target_include_directories(landslide_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(landslide_solver PUBLIC Eigen3::Eigen PRIVATE landslide_warnings)
+
+# Scene files: YAML -> protobuf JSON mapping -> landslide.v1.Scenario -> scene::Scene.
+# Protobuf (messages only) lives here, outside the solver proper; still no gRPC.
+add_library(landslide_scenefile STATIC
+  scenefile/yaml_json.cpp
+  scenefile/scene_file.cpp
+  scenefile/translate.cpp
+)
+target_include_directories(landslide_scenefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(landslide_scenefile PUBLIC landslide_solver landslide_proto
+                      PRIVATE yaml-cpp landslide_warnings)
+
+add_executable(landslide-solve app/landslide_solve.cpp)
+target_link_libraries(landslide-solve PRIVATE landslide_scenefile CLI11::CLI11 landslide_warnings)

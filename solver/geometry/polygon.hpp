@@ -1,0 +1,50 @@
+#pragma once
+// Planar geometry on polygons and polylines: the predicates scene validation and particle
+// generation need. Points are Eigen 2-vectors in metres.
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+namespace landslide::geometry {
+
+using Point = Eigen::Vector2d;
+
+// Signed area (shoelace formula): positive for counter-clockwise vertex order.
+double signed_area(const std::vector<Point>& polygon);
+
+// Point-in-polygon by the even-odd crossing rule; points on an edge may go either way.
+bool contains(const std::vector<Point>& polygon, const Point& p);
+
+// True when the closed segments [a, b] and [c, d] share at least one point.
+bool segments_intersect(const Point& a, const Point& b, const Point& c, const Point& d);
+
+// Indices (i, j), i < j, of the first pair of non-adjacent edges of a closed polygon that
+// intersect, or of overlapping adjacent edges (a zero-angle spike). Empty when simple.
+struct EdgePair {
+  std::size_t first;
+  std::size_t second;
+};
+std::optional<EdgePair> find_self_intersection(const std::vector<Point>& polygon);
+// Same for an open polyline (no closing edge).
+std::optional<EdgePair> find_polyline_self_intersection(const std::vector<Point>& polyline);
+
+// True when the interiors of two simple polygons overlap (an edge crossing, or one inside
+// the other). Touching along an edge counts as overlap only if an edge crosses strictly.
+bool polygons_overlap(const std::vector<Point>& a, const std::vector<Point>& b);
+
+// Distance from p to the segment [a, b] and the parameter t ∈ [0, 1] of the closest point.
+double distance_to_segment(const Point& p, const Point& a, const Point& b, double* t = nullptr);
+
+// Signed distance from p to an open polyline whose solid lies on the right-hand side of the
+// walking direction: > 0 on the solid side, < 0 on the open side. At a vertex the side is
+// taken from the sum of the two adjacent edges' right normals (the pseudo-normal), so both
+// convex and concave corners come out right.
+double signed_distance_to_polyline(const Point& p, const std::vector<Point>& polyline);
+
+struct Bounds {
+  Point min;
+  Point max;
+};
+Bounds bounds(const std::vector<Point>& points);
+
+}  // namespace landslide::geometry

@@ -1,0 +1,25 @@
+#pragma once
+// The validated defaults, in one place. Values follow docs/physics (MODEL.md §5); every
+// field the schema calls "Default X" takes its X from here.
+namespace landslide::scene::defaults {
+
+inline constexpr double gravity_y = -9.81;              // m/s^2
+inline constexpr double wall_friction_deg = 20.0;       // soil bed friction
+inline constexpr double water_density = 1000.0;         // kg/m^3
+inline constexpr double water_alpha = 0.02;             // Monaghan α for water
+inline constexpr double water_kinematic_viscosity = 1e-6;  // m^2/s
+inline constexpr double damping_strength = 10.0;        // 1/s
+inline constexpr double bingham_regularisation = 100.0; // s
+inline constexpr double sample_interval = 0.01;         // s
+inline constexpr double smoothing_ratio = 1.3;          // h/Δx
+inline constexpr double cfl = 0.2;
+inline constexpr double density_diffusion_delta = 0.1;
+inline constexpr double soil_artificial_viscosity = 0.1;
+inline constexpr double stress_diffusion_zeta = 0.1;
+inline constexpr double artificial_stress_epsilon = 0.3;
+inline constexpr double artificial_stress_exponent = 4.0;
+inline constexpr int sort_interval = 10;
+// Sound speed: c0 = max(factor · U_max, factor · sqrt(g H)), MODEL.md §1.2.
+inline constexpr double sound_speed_factor = 10.0;
+
+}  // namespace landslide::scene::defaults

@@ -1,0 +1,162 @@
+#include "scene/estimate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "geometry/polygon.hpp"
+#include "scene/defaults.hpp"
+#include "scene/particle_layout.hpp"
+#include "scene/still_water.hpp"
+
+namespace landslide::scene {
+namespace {
+
+double gravity_magnitude(const Scene& s) { return std::max(s.gravity.norm(), 1e-12); }
+
+}  // namespace
+
+double expected_max_speed(const Scene& s) {
+  if (s.water.max_expected_speed > 0.0) return s.water.max_expected_speed;
+  const double g = gravity_magnitude(s);
+  const double h = water_depth(s);
+  // Dam-break front ≈ 2 sqrt(gH) (Ritter); a wave runs at sqrt(gH).
+  double u = 2.0 * std::sqrt(g * h);
+  if (const auto wave = solitary_profile(s)) u = std::max(u, wave->celerity);
+  const double floor_y = s.domain ? s.domain->min.y() : 0.0;
+  for (const Slide& sl : s.slides) {
+    const auto outline = region_outline(sl.region);
+    if (outline.size() < 3) continue;
+    const double drop = std::max(0.0, geometry::bounds(outline).max.y() - floor_y);
+    // Frictionless free fall over the slide's height above the floor: an upper bound.
+    u = std::max(u, sl.initial_velocity.norm() + std::sqrt(2.0 * g * drop));
+  }
+  return u + s.water.initial_velocity.norm();
+}
+
+double water_sound_speed(const Scene& s) {
+  if (s.water.regions.empty()) return 0.0;
+  if (s.water.sound_speed > 0.0) return s.water.sound_speed;
+  const double g = gravity_magnitude(s);
+  const double f = defaults::sound_speed_factor;
+  return std::max(f * expected_max_speed(s), f * std::sqrt(g * water_depth(s)));
+}
+
+double p_wave_speed(const DruckerPrager& m) {
+  const double k = m.youngs_modulus / (3.0 * (1.0 - 2.0 * m.poisson_ratio));
+  const double g = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
+  return std::sqrt((k + 4.0 * g / 3.0) / m.density);
+}
+
+Estimate estimate_cost(Checker& c, const Scene& s, const Limits& limits, const MemoryModel& mem) {
+  Estimate e;
+  e.dx = resolved_dx(s);
+  if (!(e.dx > 0.0) || !s.domain) return e;
+  e.smoothing_length = s.numerics.smoothing_ratio * e.dx;
+  const std::string dx_path = s.dx ? "resolution.dx" : "resolution.particles_across_slide";
+
+  // Cheap bound first, so that a hostile Δx cannot make validation itself expensive.
+  const double cell = e.dx * e.dx;
+  double area = 0.0;
+  for (const Region& r : s.water.regions) area += region_area(r);
+  for (const Slide& sl : s.slides) area += region_area(sl.region);
+  double wall_bbox = 0.0;
+  const double thickness = wall_layers(s) * e.dx;
+  for (const Wall& w : s.walls) {
+    std::vector<geometry::Point> pts;
+    if (const auto* pl = std::get_if<Polyline>(&w.shape)) {
+      for (const Vec3& p : pl->points) pts.emplace_back(p.x(), p.y());
+    } else if (const auto* b = std::get_if<Box>(&w.shape)) {
+      pts = {{b->min.x(), b->min.y()}, {b->max.x(), b->max.y()}};
+    }
+    if (pts.empty()) continue;
+    const auto b = geometry::bounds(pts);
+    wall_bbox += (b.max.x() - b.min.x() + 2 * thickness) * (b.max.y() - b.min.y() + 2 * thickness);
+  }
+  const double bound = area / cell;
+  const double cap = static_cast<double>(limits.max_particles);
+  if (bound > 2.0 * cap || wall_bbox / cell > 50.0 * cap) {
+    e.total_particles = static_cast<std::int64_t>(std::min(bound, 9e18));
+    c.error(dx_path, "about " + format_number(bound) + " particles at dx = " + format_number(e.dx) +
+                         " m, over the limit of " + std::to_string(limits.max_particles) + "; use a larger dx");
+    return e;
+  }
+
+  std::map<std::pair<int, int>, std::int64_t> per_body;
+  std::int64_t seen = 0;
+  const bool complete = visit_layout(s, e.dx, [&](const LayoutPoint& p) {
+    ++per_body[{static_cast<int>(p.phase), p.body}];
+    switch (p.phase) {
+      case Phase::Water: ++e.water_particles; break;
+      case Phase::Soil: ++e.soil_particles; break;
+      case Phase::Rigid: ++e.rigid_particles; break;
+      case Phase::Wall: ++e.wall_particles; break;
+    }
+    return ++seen <= limits.max_particles;
+  });
+  e.total_particles = e.water_particles + e.soil_particles + e.rigid_particles + e.wall_particles;
+  if (!complete) {
+    c.error(dx_path, "more than " + std::to_string(limits.max_particles) + " particles at dx = " +
+                         format_number(e.dx) + " m (the limit); use a larger dx");
+    return e;
+  }
+  for (std::size_t i = 0; i < s.slides.size(); ++i) {
+    const int phase = static_cast<int>(std::holds_alternative<RigidBody>(s.slides[i].material) ? Phase::Rigid : Phase::Soil);
+    if (per_body[{phase, static_cast<int>(i)}] == 0) {
+      c.error(index_path("slides", i) + ".region", "holds no particle at dx = " + format_number(e.dx) +
+                                                       " m (too small, or inside a wall)");
+    }
+  }
+  for (std::size_t i = 0; i < s.water.regions.size(); ++i) {
+    if (per_body[{static_cast<int>(Phase::Water), static_cast<int>(i)}] == 0) {
+      c.error(index_path("water.regions", i), "holds no water particle at dx = " + format_number(e.dx) +
+                                                  " m (too small, or covered by walls or slides)");
+    }
+  }
+
+  // Time-step limits of the active materials only (MODEL.md §1.6).
+  const double h = e.smoothing_length;
+  const double u = expected_max_speed(s);
+  const double cfl = s.numerics.cfl;
+  auto consider = [&](double dt, const char* name) {
+    if (dt > 0.0 && std::isfinite(dt) && (e.time_step == 0.0 || dt < e.time_step)) {
+      e.time_step = dt;
+      e.time_step_limit = name;
+    }
+  };
+  consider(0.25 * std::sqrt(h / gravity_magnitude(s)), "gravity force");
+  if (!s.water.regions.empty()) {
+    e.sound_speed = water_sound_speed(s);
+    consider(cfl * h / (e.sound_speed + u), "water CFL");
+    if (s.water.viscosity.model == ViscosityModel::Laminar) {
+      consider(0.125 * h * h / s.water.viscosity.kinematic, "water viscosity");
+    }
+  }
+  for (const Slide& sl : s.slides) {
+    if (const auto* dp = std::get_if<DruckerPrager>(&sl.material)) {
+      e.soil_sound_speed = std::max(e.soil_sound_speed, p_wave_speed(*dp));
+    } else if (const auto* b = std::get_if<Bingham>(&sl.material)) {
+      // The regularised viscosity peaks at μ_B + τ_y m for vanishing shear rate.
+      const double mu = b->plastic_viscosity + b->yield_stress * b->regularisation;
+      consider(0.125 * h * h * b->density / mu, "Bingham viscosity");
+      const double c_b = e.sound_speed > 0.0 ? e.sound_speed : defaults::sound_speed_factor * u;
+      consider(cfl * h / (c_b + u), "Bingham CFL");
+    }
+  }
+  if (e.soil_sound_speed > 0.0) consider(cfl * h / (e.soil_sound_speed + u), "soil CFL");
+
+  if (e.time_step > 0.0 && std::isfinite(s.run.end_time) && s.run.end_time > 0.0) {
+    const double steps = std::ceil(s.run.end_time / e.time_step);
+    e.steps = static_cast<std::int64_t>(std::min(steps, 9e18));
+    if (steps > static_cast<double>(limits.max_steps)) {
+      c.error("run.end_time", "needs about " + format_number(steps) + " time steps (limit " +
+                                  std::to_string(limits.max_steps) + ")");
+    }
+  }
+  e.memory_bytes = e.water_particles * mem.water + e.soil_particles * mem.soil +
+                   e.rigid_particles * mem.rigid + e.wall_particles * mem.wall;
+  if (e.total_particles == 0) c.error(dx_path, "the scene generates no particle at this spacing");
+  return e;
+}
+
+}  // namespace landslide::scene

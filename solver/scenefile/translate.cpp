@@ -1,0 +1,242 @@
+#include "scenefile/translate.hpp"
+
+#include <numbers>
+
+#include "scene/defaults.hpp"
+
+namespace landslide::scenefile {
+namespace {
+
+namespace d = scene::defaults;
+constexpr double kRad = std::numbers::pi / 180.0;
+
+scene::Vec3 vec(const v1::Vector& v) { return {v.x(), v.y(), v.z()}; }
+
+scene::Box box(const v1::Box& b) { return {vec(b.min()), vec(b.max())}; }
+
+scene::Polygon polygon(const v1::Polygon& p) {
+  scene::Polygon out;
+  for (const auto& v : p.vertices()) out.vertices.push_back(vec(v));
+  return out;
+}
+
+scene::Region region(const v1::Region& r) {
+  switch (r.shape_case()) {
+    case v1::Region::kPolygon: return polygon(r.polygon());
+    case v1::Region::kBox: return box(r.box());
+    default: return std::monostate{};
+  }
+}
+
+scene::Wall wall(const v1::Wall& w, double terrain_friction) {
+  scene::Wall out;
+  out.name = w.name();
+  if (w.has_polyline()) {
+    scene::Polyline pl;
+    for (const auto& p : w.polyline().points()) pl.points.push_back(vec(p));
+    out.shape = pl;
+  } else if (w.has_box()) {
+    out.shape = box(w.box());
+  }
+  switch (w.contact()) {
+    case v1::WALL_CONTACT_NO_SLIP: out.contact = scene::WallContact::NoSlip; break;
+    case v1::WALL_CONTACT_FREE_SLIP: out.contact = scene::WallContact::FreeSlip; break;
+    default: out.contact = scene::WallContact::Coulomb; break;
+  }
+  out.friction = w.has_friction_deg() ? w.friction_deg() * kRad : terrain_friction;
+  out.adhesion = w.adhesion();
+  out.water_no_slip = w.water_no_slip();
+  return out;
+}
+
+scene::Water water(const v1::Water& w) {
+  scene::Water out;
+  for (const auto& r : w.regions()) out.regions.push_back(region(r));
+  if (w.has_level()) out.level = w.level();
+  out.density = w.has_density() ? w.density() : d::water_density;
+  const auto& v = w.viscosity();
+  out.viscosity.model = v.model() == v1::VISCOSITY_MODEL_LAMINAR ? scene::ViscosityModel::Laminar
+                                                                  : scene::ViscosityModel::Artificial;
+  out.viscosity.alpha = v.has_alpha() ? v.alpha() : d::water_alpha;
+  out.viscosity.beta = v.beta();
+  out.viscosity.kinematic = v.has_kinematic() ? v.kinematic() : d::water_kinematic_viscosity;
+  out.sound_speed = w.sound_speed();
+  out.max_expected_speed = w.max_expected_speed();
+  for (const auto& z : w.damping_zones()) {
+    out.damping_zones.push_back({z.x_start(), z.x_end(), z.has_strength() ? z.strength() : d::damping_strength});
+  }
+  out.initial_velocity = vec(w.initial_velocity());
+  if (w.has_solitary_wave()) out.solitary_wave = scene::SolitaryWave{w.solitary_wave().amplitude(), w.solitary_wave().crest_x()};
+  return out;
+}
+
+scene::DruckerPrager drucker_prager(const v1::DruckerPrager& m) {
+  scene::DruckerPrager out;
+  out.density = m.density();
+  out.youngs_modulus = m.youngs_modulus();
+  out.poisson_ratio = m.poisson_ratio();
+  out.friction = m.friction_deg() * kRad;
+  out.cohesion = m.cohesion();
+  out.dilatancy = m.dilatancy_deg() * kRad;
+  out.plastic_potential = m.plastic_potential() == v1::PLASTIC_POTENTIAL_BUI2008 ? scene::PlasticPotential::Bui2008
+                                                                                 : scene::PlasticPotential::AlphaPsi;
+  out.porosity = m.porosity();
+  out.permeability = m.permeability();
+  out.grain_diameter = m.grain_diameter();
+  switch (m.initial_stress()) {
+    case v1::INITIAL_STRESS_SETTLE: out.initial_stress = scene::InitialStress::Settle; break;
+    case v1::INITIAL_STRESS_NONE: out.initial_stress = scene::InitialStress::None; break;
+    default: out.initial_stress = scene::InitialStress::GeostaticK0; break;
+  }
+  return out;
+}
+
+scene::RigidBody rigid(const v1::RigidBody& m) {
+  scene::RigidBody out;
+  out.density = m.density();
+  if (m.has_free_sliding()) {
+    scene::RigidBody::FreeSliding f;
+    if (m.free_sliding().has_basal_friction_deg()) f.basal_friction = m.free_sliding().basal_friction_deg() * kRad;
+    out.motion = f;
+  } else if (m.has_prescribed()) {
+    scene::RigidBody::Prescribed p;
+    for (const auto& k : m.prescribed().keyframes()) p.keyframes.push_back({k.t(), vec(k.velocity())});
+    out.motion = p;
+  }
+  return out;
+}
+
+scene::Slide slide(const v1::Slide& s) {
+  scene::Slide out;
+  out.name = s.name();
+  out.region = region(s.region());
+  switch (s.material_case()) {
+    case v1::Slide::kDruckerPrager: out.material = drucker_prager(s.drucker_prager()); break;
+    case v1::Slide::kRigid: out.material = rigid(s.rigid()); break;
+    case v1::Slide::kBingham: {
+      const auto& b = s.bingham();
+      out.material = scene::Bingham{b.density(), b.yield_stress(), b.plastic_viscosity(),
+                                    b.has_regularisation() ? b.regularisation() : d::bingham_regularisation};
+      break;
+    }
+    default: break;
+  }
+  out.initial_velocity = vec(s.initial_velocity());
+  return out;
+}
+
+scene::ProbeKind probe_kind(v1::ProbeKind k) {
+  switch (k) {
+    case v1::PROBE_KIND_PRESSURE: return scene::ProbeKind::Pressure;
+    case v1::PROBE_KIND_VELOCITY: return scene::ProbeKind::Velocity;
+    case v1::PROBE_KIND_SURGE_FRONT: return scene::ProbeKind::SurgeFront;
+    case v1::PROBE_KIND_SLIDE_FRONT: return scene::ProbeKind::SlideFront;
+    case v1::PROBE_KIND_DEPOSIT_HEIGHT: return scene::ProbeKind::DepositHeight;
+    case v1::PROBE_KIND_ENERGY: return scene::ProbeKind::Energy;
+    case v1::PROBE_KIND_SOIL_KINETIC_ENERGY: return scene::ProbeKind::SoilKineticEnergy;
+    default: return scene::ProbeKind::Unspecified;
+  }
+}
+
+scene::Numerics numerics(const v1::Numerics& n) {
+  scene::Numerics out;
+  out.kernel = n.kernel() == v1::KERNEL_WENDLAND_C2 ? scene::Kernel::WendlandC2 : scene::Kernel::CubicSpline;
+  out.smoothing_ratio = n.has_smoothing_ratio() ? n.smoothing_ratio() : d::smoothing_ratio;
+  out.cfl = n.has_cfl() ? n.cfl() : d::cfl;
+  switch (n.density_diffusion()) {
+    case v1::DENSITY_DIFFUSION_NONE: out.density_diffusion = scene::DensityDiffusion::None; break;
+    case v1::DENSITY_DIFFUSION_MOLTENI_COLAGROSSI: out.density_diffusion = scene::DensityDiffusion::MolteniColagrossi; break;
+    default: out.density_diffusion = scene::DensityDiffusion::Fourtakas; break;
+  }
+  out.density_diffusion_delta = n.has_density_diffusion_delta() ? n.density_diffusion_delta() : d::density_diffusion_delta;
+  out.integrator = n.integrator() == v1::INTEGRATOR_KICK_DRIFT_KICK ? scene::Integrator::KickDriftKick
+                                                                     : scene::Integrator::PredictorCorrector;
+  out.soil_artificial_viscosity = n.has_soil_artificial_viscosity() ? n.soil_artificial_viscosity()
+                                                                    : d::soil_artificial_viscosity;
+  switch (n.stress_regularisation()) {
+    case v1::STRESS_REGULARISATION_NONE: out.stress_regularisation = scene::StressRegularisation::None; break;
+    case v1::STRESS_REGULARISATION_SHEPARD: out.stress_regularisation = scene::StressRegularisation::Shepard; break;
+    default: out.stress_regularisation = scene::StressRegularisation::Diffusion; break;
+  }
+  out.stress_diffusion_zeta = n.has_stress_diffusion_zeta() ? n.stress_diffusion_zeta() : d::stress_diffusion_zeta;
+  if (n.has_artificial_stress()) out.artificial_stress = n.artificial_stress();
+  out.artificial_stress_epsilon = n.has_artificial_stress_epsilon() ? n.artificial_stress_epsilon()
+                                                                    : d::artificial_stress_epsilon;
+  out.artificial_stress_exponent = n.has_artificial_stress_exponent() ? n.artificial_stress_exponent()
+                                                                      : d::artificial_stress_exponent;
+  out.xsph_epsilon = n.xsph_epsilon();
+  switch (n.coupling()) {
+    case v1::COUPLING_SEEPAGE: out.coupling = scene::Coupling::Seepage; break;
+    case v1::COUPLING_HYBRID: out.coupling = scene::Coupling::Hybrid; break;
+    default: out.coupling = scene::Coupling::Interface; break;
+  }
+  out.wall_layers = n.wall_layers();
+  out.sort_interval = n.sort_interval() != 0 ? n.sort_interval() : d::sort_interval;
+  return out;
+}
+
+}  // namespace
+
+scene::Scene to_scene(const v1::Scenario& s) {
+  scene::Scene out;
+  out.name = s.name();
+  out.description = s.description();
+  out.dimension = s.dimension() == 0 ? 2 : s.dimension();
+  if (s.domain().has_box()) out.domain = box(s.domain().box());
+  if (s.resolution().has_dx()) out.dx = s.resolution().dx();
+  if (s.resolution().has_particles_across_slide()) out.particles_across_slide = s.resolution().particles_across_slide();
+  out.gravity = s.has_gravity() ? vec(s.gravity()) : scene::Vec3(0.0, d::gravity_y, 0.0);
+  out.wall_friction = (s.terrain().has_wall_friction_deg() ? s.terrain().wall_friction_deg() : d::wall_friction_deg) * kRad;
+  for (const auto& w : s.terrain().walls()) out.walls.push_back(wall(w, out.wall_friction));
+  out.water = water(s.water());
+  for (const auto& sl : s.slides()) out.slides.push_back(slide(sl));
+  for (const auto& g : s.gauges()) out.gauges.push_back({g.name(), g.x(), g.z(), g.sampling_interval()});
+  for (const auto& p : s.probes()) {
+    scene::Probe probe;
+    probe.name = p.name();
+    probe.kind = probe_kind(p.kind());
+    probe.position = vec(p.position());
+    if (p.has_window()) probe.window = box(p.window());
+    probe.sampling_interval = p.sampling_interval();
+    out.probes.push_back(probe);
+  }
+  const auto& r = s.run();
+  out.run = {r.end_time(), r.output_interval(), r.checkpoint_interval(),
+             r.sample_interval() != 0.0 ? r.sample_interval() : d::sample_interval, r.threads()};
+  out.numerics = numerics(s.numerics());
+  return out;
+}
+
+v1::ValidationReport to_proto(const scene::Report& report) {
+  v1::ValidationReport out;
+  out.set_valid(report.valid());
+  for (const auto& i : report.issues) {
+    auto* issue = out.add_issues();
+    issue->set_severity(i.severity == scene::Severity::Error ? v1::SEVERITY_ERROR : v1::SEVERITY_WARNING);
+    issue->set_field_path(i.field_path);
+    issue->set_message(i.message);
+  }
+  const auto& e = report.estimate;
+  auto* est = out.mutable_estimate();
+  est->set_water_particles(e.water_particles);
+  est->set_soil_particles(e.soil_particles);
+  est->set_rigid_particles(e.rigid_particles);
+  est->set_wall_particles(e.wall_particles);
+  est->set_total_particles(e.total_particles);
+  est->set_dx(e.dx);
+  est->set_smoothing_length(e.smoothing_length);
+  est->set_sound_speed(e.sound_speed);
+  est->set_soil_sound_speed(e.soil_sound_speed);
+  est->set_time_step(e.time_step);
+  est->set_time_step_limit(e.time_step_limit);
+  est->set_steps(e.steps);
+  est->set_memory_bytes(e.memory_bytes);
+  est->set_eta_seconds(e.eta_seconds);
+  return out;
+}
+
+v1::ValidationReport validate_scenario(const v1::Scenario& scenario, const scene::Limits& limits) {
+  return to_proto(scene::validate(to_scene(scenario), limits));
+}
+
+}  // namespace landslide::scenefile
