@@ -1,1 +1,29 @@
+include(GoogleTest)
 
+add_executable(landslide_unit_tests
+  unit/geometry_test.cpp
+  unit/particle_layout_test.cpp
+  unit/scene_file_test.cpp
+  unit/validation_test.cpp
+)
+target_link_libraries(landslide_unit_tests PRIVATE landslide_scenefile GTest::gtest_main landslide_warnings)
+target_compile_definitions(landslide_unit_tests PRIVATE LANDSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(landslide_unit_tests DISCOVERY_TIMEOUT 60)
+
+# The command-line contract of landslide-solve --validate: exit 0 and 2, field paths printed.
+file(GLOB bundled_scenes ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
+foreach(scene IN LISTS bundled_scenes)
+  get_filename_component(stem ${scene} NAME_WE)
+  add_test(NAME cli.validate_bundled.${stem} COMMAND landslide-solve --validate ${scene})
+endforeach()
+file(GLOB invalid_scenes ${PROJECT_SOURCE_DIR}/tests/scenes/invalid/*.yaml)
+foreach(scene IN LISTS invalid_scenes)
+  get_filename_component(stem ${scene} NAME_WE)
+  add_test(NAME cli.reject_invalid.${stem}
+           COMMAND ${CMAKE_COMMAND} -DSOLVE=$<TARGET_FILE:landslide-solve> -DSCENE=${scene}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_rejected.cmake)
+endforeach()
+add_test(NAME cli.validate_json_override
+         COMMAND ${CMAKE_COMMAND} -DSOLVE=$<TARGET_FILE:landslide-solve>
+                 -DSCENE=${PROJECT_SOURCE_DIR}/scenes/dam_break_martin_moyce.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_override.cmake)

@@ -136,9 +136,10 @@ double distance_to_segment(const Point& p, const Point& a, const Point& b, doubl
   return (p - (a + t * ab)).norm();
 }
 
-double signed_distance_to_polyline(const Point& p, const std::vector<Point>& line) {
+double signed_distance_to_polyline(const Point& p, const std::vector<Point>& line, bool* beyond_end) {
   double best = std::numeric_limits<double>::infinity();
   double sign = 1.0;
+  bool past_end = false;
   auto right_normal = [&](std::size_t seg) {
     const Point d = (line[seg + 1] - line[seg]).normalized();
     return Point(d.y(), -d.x());
@@ -154,7 +155,11 @@ double signed_distance_to_polyline(const Point& p, const std::vector<Point>& lin
     if (t <= 0.0 && s > 0) n += right_normal(s - 1);
     if (t >= 1.0 && s + 2 < line.size()) n += right_normal(s + 1);
     sign = (p - anchor).dot(n) >= 0.0 ? 1.0 : -1.0;
+    const Point seg = line[s + 1] - line[s];
+    const double raw_t = (p - line[s]).dot(seg) / seg.squaredNorm();
+    past_end = (s == 0 && raw_t < 0.0) || (s + 2 == line.size() && raw_t > 1.0);
   }
+  if (beyond_end) *beyond_end = past_end;
   return sign * best;
 }
 

@@ -38,8 +38,9 @@ double distance_to_segment(const Point& p, const Point& a, const Point& b, doubl
 // Signed distance from p to an open polyline whose solid lies on the right-hand side of the
 // walking direction: > 0 on the solid side, < 0 on the open side. At a vertex the side is
 // taken from the sum of the two adjacent edges' right normals (the pseudo-normal), so both
-// convex and concave corners come out right.
-double signed_distance_to_polyline(const Point& p, const std::vector<Point>& polyline);
+// convex and concave corners come out right. `beyond_end` (optional) is set when the
+// closest point is an open end of the polyline and p lies past it, where the wall stops.
+double signed_distance_to_polyline(const Point& p, const std::vector<Point>& polyline, bool* beyond_end = nullptr);
 
 struct Bounds {
   Point min;

@@ -27,8 +27,14 @@ struct WallShape {
   bool is_box = false;
   Point bmin, bmax;
 
+  // Past the open ends of a polyline there is no wall: such points count as open side,
+  // at their distance from the end point.
   double signed_distance(const Point& p) const {
-    if (!is_box) return geometry::signed_distance_to_polyline(p, line);
+    if (!is_box) {
+      bool beyond = false;
+      const double sd = geometry::signed_distance_to_polyline(p, line, &beyond);
+      return beyond ? -std::abs(sd) : sd;
+    }
     const Point d_out = (bmin - p).cwiseMax(p - bmax);  // > 0 on an axis outside
     if (d_out.maxCoeff() <= 0.0) return -d_out.maxCoeff();
     return -d_out.cwiseMax(0.0).norm();
