@@ -2,6 +2,7 @@
 # Depends on Eigen (and later HDF5, OpenMP) only: never on protobuf, gRPC or SQLite.
 add_library(landslide_solver STATIC
   geometry/polygon.cpp
+  screening/heller_hager.cpp
   scene/checker.cpp
   scene/estimate.cpp
   scene/particle_layout.cpp

@@ -55,30 +55,47 @@ Estimate estimate_cost(Checker& c, const Scene& s, const Limits& limits, const M
   e.smoothing_length = s.numerics.smoothing_ratio * e.dx;
   const std::string dx_path = s.dx ? "resolution.dx" : "resolution.particles_across_slide";
 
-  // Cheap bound first, so that a hostile Δx cannot make validation itself expensive.
+  // Cheap bounds first, so that a hostile scene cannot make validation itself expensive:
+  // the particle count from areas, and the work of the lattice walk (lattice points visited
+  // times the edges each test looks at).
   const double cell = e.dx * e.dx;
-  double area = 0.0;
-  for (const Region& r : s.water.regions) area += region_area(r);
-  for (const Slide& sl : s.slides) area += region_area(sl.region);
-  double wall_bbox = 0.0;
   const double thickness = wall_layers(s) * e.dx;
+  auto lattice_points = [&](const std::vector<geometry::Point>& pts, double pad) {
+    const auto b = geometry::bounds(pts);
+    return (b.max.x() - b.min.x() + 2 * pad + e.dx) * (b.max.y() - b.min.y() + 2 * pad + e.dx) / cell;
+  };
+  double wall_edges = 0.0, slide_edges = 0.0, area = 0.0, work = 0.0;
   for (const Wall& w : s.walls) {
     std::vector<geometry::Point> pts;
     if (const auto* pl = std::get_if<Polyline>(&w.shape)) {
       for (const Vec3& p : pl->points) pts.emplace_back(p.x(), p.y());
+      wall_edges += static_cast<double>(pts.size());
     } else if (const auto* b = std::get_if<Box>(&w.shape)) {
       pts = {{b->min.x(), b->min.y()}, {b->max.x(), b->max.y()}};
+      wall_edges += 4.0;
     }
-    if (pts.empty()) continue;
-    const auto b = geometry::bounds(pts);
-    wall_bbox += (b.max.x() - b.min.x() + 2 * thickness) * (b.max.y() - b.min.y() + 2 * thickness);
+    if (!pts.empty()) work += lattice_points(pts, thickness) * static_cast<double>(pts.size());
   }
+  for (const Slide& sl : s.slides) slide_edges += static_cast<double>(region_outline(sl.region).size());
+  auto add_region = [&](const Region& r, double extra_edges) {
+    const auto outline = region_outline(r);
+    if (outline.size() < 3) return;
+    area += region_area(r);
+    work += lattice_points(outline, 0.0) * (static_cast<double>(outline.size()) + wall_edges + extra_edges);
+  };
+  for (const Slide& sl : s.slides) add_region(sl.region, slide_edges);
+  for (const Region& r : s.water.regions) add_region(r, slide_edges + 4.0 * static_cast<double>(s.water.regions.size()));
   const double bound = area / cell;
   const double cap = static_cast<double>(limits.max_particles);
-  if (bound > 2.0 * cap || wall_bbox / cell > 50.0 * cap) {
+  if (bound > 2.0 * cap) {
     e.total_particles = static_cast<std::int64_t>(std::min(bound, 9e18));
     c.error(dx_path, "about " + format_number(bound) + " particles at dx = " + format_number(e.dx) +
                          " m, over the limit of " + std::to_string(limits.max_particles) + "; use a larger dx");
+    return e;
+  }
+  if (work > 64.0 * std::max(cap, 1e6)) {
+    c.error(dx_path, "the geometry is too detailed for dx = " + format_number(e.dx) +
+                         " m (about " + format_number(work) + " point-in-shape tests); simplify it or use a larger dx");
     return e;
   }
 

@@ -304,6 +304,16 @@ Report validate(const Scene& s, const Limits& limits) {
                                           : "must be 2 or 3 (got " + std::to_string(s.dimension) + ")");
     return report;
   }
+  bool too_many = false;
+  for (const auto& [path, count] : {std::pair{"terrain.walls", s.walls.size()},
+                                    std::pair{"water.regions", s.water.regions.size()},
+                                    std::pair{"slides", s.slides.size()}}) {
+    if (count > kMaxBodies) {
+      c.error(path, "too many entries: " + std::to_string(count) + " (limit " + std::to_string(kMaxBodies) + ")");
+      too_many = true;
+    }
+  }
+  if (too_many) return report;
   check_domain(c, g, s);
   check_resolution(c, s);
   check_gravity(c, g, s);

@@ -66,6 +66,11 @@ bool GeometryChecker::polygon(const std::string& path, const Polygon& p) {
     c_.error(vpath, "a polygon needs at least 3 vertices (got " + std::to_string(p.vertices.size()) + ")");
     return false;
   }
+  if (p.vertices.size() > kMaxVertices) {
+    c_.error(vpath, "too many vertices: " + std::to_string(p.vertices.size()) + " (limit " +
+                        std::to_string(kMaxVertices) + ")");
+    return false;
+  }
   bool ok = true;
   for (std::size_t i = 0; i < p.vertices.size(); ++i) ok = point(index_path(vpath, i), p.vertices[i]) && ok;
   if (!ok) return false;
@@ -95,6 +100,11 @@ bool GeometryChecker::polyline(const std::string& path, const Polyline& p) {
   const std::string ppath = path + ".points";
   if (p.points.size() < 2) {
     c_.error(ppath, "a polyline needs at least 2 points (got " + std::to_string(p.points.size()) + ")");
+    return false;
+  }
+  if (p.points.size() > kMaxVertices) {
+    c_.error(ppath, "too many points: " + std::to_string(p.points.size()) + " (limit " +
+                        std::to_string(kMaxVertices) + ")");
     return false;
   }
   bool ok = true;

@@ -7,6 +7,10 @@
 
 namespace landslide::scene {
 
+// Bounds that keep validation itself cheap (self-intersection tests are quadratic).
+inline constexpr std::size_t kMaxVertices = 4096;  // per polygon or polyline
+inline constexpr std::size_t kMaxBodies = 256;     // walls, water regions, slides, each
+
 class GeometryChecker {
  public:
   GeometryChecker(Checker& c, const Scene& scene) : c_(c), scene_(scene) {}

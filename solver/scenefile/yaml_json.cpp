@@ -105,7 +105,9 @@ class Converter {
     std::map<const FieldDescriptor*, std::string> seen;
     std::map<const google::protobuf::OneofDescriptor*, std::string> oneofs;
     for (auto it = node.begin(); it != node.end(); ++it) {
-      const YAML::Node& key_node = it->first;
+      // Copies: the iterator hands out a temporary pair, references into it would dangle.
+      const YAML::Node key_node = it->first;
+      const YAML::Node value_node = it->second;
       const std::string key = key_node.IsScalar() ? key_node.Scalar() : std::string();
       const std::string fpath = path.empty() ? key : path + "." + key;
       if (!key_node.IsScalar()) {
@@ -134,7 +136,7 @@ class Converter {
       first = false;
       append_json_string(out, f->name());
       out += ':';
-      field(it->second, f, canonical, out);
+      field(value_node, f, canonical, out);
     }
     out += '}';
   }
