@@ -26,8 +26,10 @@ endif()
 
 add_subdirectory(proto)
 add_subdirectory(solver)
-add_subdirectory(server)
-add_subdirectory(client)
+if(LANDSLIDE_BUILD_SERVER)
+  add_subdirectory(server)
+  add_subdirectory(client)
+endif()
 
 if(LANDSLIDE_BUILD_TESTS)
   enable_testing()

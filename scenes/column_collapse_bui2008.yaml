@@ -16,7 +16,7 @@ terrain:
     - name: tank
       polyline:
         points: [{x: 0, y: 0.15}, {x: 0, y: 0}, {x: 0.5, y: 0}, {x: 0.5, y: 0.15}]
-      contact: NO_SLIP
+      contact: WALL_CONTACT_NO_SLIP
 slides:
   - name: column
     region:
@@ -28,13 +28,13 @@ slides:
       friction_deg: 21.9
       cohesion: 0
       dilatancy_deg: 0
-      initial_stress: GEOSTATIC_K0
+      initial_stress: INITIAL_STRESS_GEOSTATIC_K0
 probes:
   - name: runout
-    kind: SLIDE_FRONT
+    kind: PROBE_KIND_SLIDE_FRONT
   - name: height
-    kind: DEPOSIT_HEIGHT
-  - {name: soil_energy, kind: SOIL_KINETIC_ENERGY}
+    kind: PROBE_KIND_DEPOSIT_HEIGHT
+  - {name: soil_energy, kind: PROBE_KIND_SOIL_KINETIC_ENERGY}
 run:
   end_time: 1.0
   sample_interval: 0.005

@@ -19,9 +19,9 @@ water:
   regions:
     - box: {min: {x: 0, y: 0}, max: {x: 1.2, y: 0.6}}
 probes:
-  - {name: P1, kind: PRESSURE, position: {x: 3.2196, y: 0.16}}
+  - {name: P1, kind: PROBE_KIND_PRESSURE, position: {x: 3.2196, y: 0.16}}
   - name: front
-    kind: SURGE_FRONT
+    kind: PROBE_KIND_SURGE_FRONT
     window: {min: {x: 0, y: 0}, max: {x: 3.2196, y: 0.03}}
 run:
   end_time: 1.75

@@ -20,9 +20,9 @@ water:
     - box: {min: {x: 0, y: 0}, max: {x: 0.05715, y: 0.1143}}
 probes:
   - name: front
-    kind: SURGE_FRONT
+    kind: PROBE_KIND_SURGE_FRONT
     window: {min: {x: 0, y: 0}, max: {x: 0.4572, y: 0.01}}
-  - {name: energy, kind: ENERGY}
+  - {name: energy, kind: PROBE_KIND_ENERGY}
 run:
   end_time: 0.2       # T = 3.7
   sample_interval: 0.002

@@ -17,7 +17,7 @@ terrain:
     - name: ramp_and_channel
       polyline:
         points: [{x: 0, y: 1.8}, {x: 1.8, y: 0}, {x: 7.8, y: 0}, {x: 7.8, y: 1.0}]
-      contact: COULOMB
+      contact: WALL_CONTACT_COULOMB
       friction_deg: 24
 water:
   regions:
@@ -45,9 +45,9 @@ gauges:
   - {name: g3, x: 4.5}
   - {name: g4, x: 5.5}
 probes:
-  - {name: front, kind: SLIDE_FRONT}
-  - {name: deposit, kind: DEPOSIT_HEIGHT}
-  - {name: soil_energy, kind: SOIL_KINETIC_ENERGY}
+  - {name: front, kind: PROBE_KIND_SLIDE_FRONT}
+  - {name: deposit, kind: PROBE_KIND_DEPOSIT_HEIGHT}
+  - {name: soil_energy, kind: PROBE_KIND_SOIL_KINETIC_ENERGY}
 run:
   end_time: 3.0
   sample_interval: 0.005

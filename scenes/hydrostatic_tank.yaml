@@ -20,8 +20,8 @@ water:
     - box: {min: {x: 0, y: 0}, max: {x: 1.0, y: 0.5}}
   density: 1000
 probes:
-  - {name: p_bottom, kind: PRESSURE, position: {x: 0.5, y: 0.02}}
-  - {name: energy, kind: ENERGY}
+  - {name: p_bottom, kind: PROBE_KIND_PRESSURE, position: {x: 0.5, y: 0.02}}
+  - {name: energy, kind: PROBE_KIND_ENERGY}
 run:
   end_time: 2.26      # 10·sqrt(H/g)
   sample_interval: 0.01

@@ -35,7 +35,7 @@ slides:
       friction_deg: 10
       cohesion: 0
       dilatancy_deg: 0
-      plastic_potential: ALPHA_PSI
+      plastic_potential: PLASTIC_POTENTIAL_ALPHA_PSI
       porosity: 0.38
       permeability: 1.0e-3
       grain_diameter: 0.006
@@ -47,9 +47,9 @@ gauges:
   - {name: g_1_5, x: 1.5}
   - {name: g_1_0, x: 1.0}
 probes:
-  - {name: front, kind: SLIDE_FRONT}
-  - {name: deposit, kind: DEPOSIT_HEIGHT}
-  - {name: soil_energy, kind: SOIL_KINETIC_ENERGY}
+  - {name: front, kind: PROBE_KIND_SLIDE_FRONT}
+  - {name: deposit, kind: PROBE_KIND_DEPOSIT_HEIGHT}
+  - {name: soil_energy, kind: PROBE_KIND_SOIL_KINETIC_ENERGY}
 run:
   end_time: 2.0
   sample_interval: 0.01

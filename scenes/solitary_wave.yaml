@@ -21,7 +21,7 @@ water:
     - box: {min: {x: 0, y: 0}, max: {x: 20.0, y: 0.5}}
   level: 0.5
   solitary_wave: {amplitude: 0.1, crest_x: 5.0}
-  viscosity: {model: ARTIFICIAL, alpha: 0.01}
+  viscosity: {model: VISCOSITY_MODEL_ARTIFICIAL, alpha: 0.01}
   damping_zones:
     - {x_start: 17.5, x_end: 20.0}
 gauges:

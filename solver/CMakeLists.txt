@@ -18,6 +18,7 @@ target_link_libraries(landslide_solver PUBLIC Eigen3::Eigen PRIVATE landslide_wa
 # Protobuf (messages only) lives here, outside the solver proper; still no gRPC.
 add_library(landslide_scenefile STATIC
   scenefile/yaml_json.cpp
+  scenefile/report_text.cpp
   scenefile/scene_file.cpp
   scenefile/translate.cpp
 )

@@ -28,3 +28,7 @@ add_test(NAME cli.validate_json_override
          COMMAND ${CMAKE_COMMAND} -DSOLVE=$<TARGET_FILE:landslide-solve>
                  -DSCENE=${PROJECT_SOURCE_DIR}/scenes/dam_break_martin_moyce.yaml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_override.cmake)
+
+if(LANDSLIDE_BUILD_SERVER)
+  add_subdirectory(service)
+endif()

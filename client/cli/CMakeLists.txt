@@ -1,1 +1,8 @@
-
+add_executable(landslide
+  main.cpp
+  connection.cpp
+  validate_command.cpp
+  screen_command.cpp
+)
+target_include_directories(landslide PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(landslide PRIVATE landslide_grpc landslide_scenefile CLI11::CLI11 landslide_warnings)

@@ -286,8 +286,10 @@ class Converter {
       return;
     }
     const std::string given = node.Scalar();
-    // Accept the full name (KERNEL_WENDLAND_C2) or the part after the enum's prefix
-    // (WENDLAND_C2, wendland_c2): the prefix is what every value shares with *_UNSPECIFIED.
+    // The canonical form is the full name (KERNEL_WENDLAND_C2), which the bundled scenes use
+    // so that any protobuf JSON parser reads them. As a convenience for hand-written scenes
+    // the part after the enum's prefix is accepted too, in any case (WENDLAND_C2,
+    // wendland_c2); the prefix is what every value shares with *_UNSPECIFIED.
     std::string prefix;
     if (const auto* unspecified = e->FindValueByNumber(0)) {
       const std::string& n = unspecified->name();
@@ -302,11 +304,9 @@ class Converter {
       append_json_string(out, v->name());
       return;
     }
+    // List the canonical (full) names: they are what every protobuf JSON parser accepts.
     std::string allowed;
-    for (int i = 1; i < e->value_count(); ++i) {
-      const std::string& n = e->value(i)->name();
-      allowed += (i > 1 ? ", " : "") + (n.rfind(prefix, 0) == 0 ? n.substr(prefix.size()) : n);
-    }
+    for (int i = 1; i < e->value_count(); ++i) allowed += (i > 1 ? ", " : "") + e->value(i)->name();
     fail(path, node, "unknown value '" + given + "' for " + e->name() + "; one of: " + allowed);
     out += "null";
   }

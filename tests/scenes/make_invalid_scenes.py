@@ -14,7 +14,7 @@ base = {
   "slides": [{"name": "slide", "region": {"polygon": {"vertices": [{"x": 0.1, "y": 0.0}, {"x": 0.6, "y": 0.0}, {"x": 0.1, "y": 0.5}]}},
               "drucker_prager": {"density": 2000, "youngs_modulus": 5e6, "poisson_ratio": 0.3, "friction_deg": 30, "cohesion": 0, "dilatancy_deg": 0}}],
   "gauges": [{"name": "g1", "x": 1.5}],
-  "probes": [{"name": "front", "kind": "SLIDE_FRONT"}],
+  "probes": [{"name": "front", "kind": "PROBE_KIND_SLIDE_FRONT"}],
   "run": {"end_time": 1.0},
 }
 def dp(s): return s["slides"][0]["drucker_prager"]
@@ -61,7 +61,7 @@ case("rigid_keyframes_not_increasing", "slides[0].rigid.prescribed.keyframes[1].
 case("bingham_viscosity_zero", "slides[0].bingham.plastic_viscosity", "a Bingham slide with zero viscosity",
      lambda s: (s["slides"][0].pop("drucker_prager"), s["slides"][0].update(bingham={"density": 1800, "yield_stress": 50, "plastic_viscosity": 0})))
 case("seepage_without_permeability", "slides[0].drucker_prager.permeability", "seepage coupling with no permeability",
-     lambda s: (s.update(numerics={"coupling": "SEEPAGE"}), dp(s).update(porosity=0.4)))
+     lambda s: (s.update(numerics={"coupling": "COUPLING_SEEPAGE"}), dp(s).update(porosity=0.4)))
 case("water_box_outside_domain", "water.regions[0].box.max", "water spilling out of the domain",
      setp("water", "regions", 0, "box", "max", value={"x": 2.5, "y": 0.4}))
 case("water_box_inverted", "water.regions[0].box.max.x", "max.x below min.x",
@@ -81,7 +81,7 @@ case("gauge_duplicate_name", "gauges[1].name", "two gauges named g1",
 case("probe_no_kind", "probes[0].kind", "a probe without a kind", lambda s: s["probes"][0].pop("kind"))
 case("probe_bad_enum", "probes[0].kind", "a misspelt probe kind", setp("probes", 0, "kind", value="PRESURE"))
 case("probe_pressure_outside_domain", "probes[0].position", "a pressure probe beyond the domain",
-     setp("probes", 0, value={"name": "p", "kind": "PRESSURE", "position": {"x": 3.0, "y": 0.1}}))
+     setp("probes", 0, value={"name": "p", "kind": "PROBE_KIND_PRESSURE", "position": {"x": 3.0, "y": 0.1}}))
 case("wall_single_point", "terrain.walls[0].polyline.points", "a wall polyline with one point",
      setp("terrain", "walls", 0, "polyline", "points", value=[{"x": 0, "y": 0}]))
 case("wall_self_intersecting", "terrain.walls[0].polyline.points", "a wall that crosses itself",

@@ -98,7 +98,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"dimension: 2.5\n", "dimension", 1, "expected an integer"},
         BadCase{"dimension: 99999999999\n", "dimension", 1, "out of range"},
         BadCase{"numerics:\n  artificial_stress: maybe\n", "numerics.artificial_stress", 2, "true or false"},
-        BadCase{"numerics:\n  kernel: GAUSSIAN\n", "numerics.kernel", 2, "one of: CUBIC_SPLINE, WENDLAND_C2"},
+        BadCase{"numerics:\n  kernel: GAUSSIAN\n", "numerics.kernel", 2, "one of: KERNEL_CUBIC_SPLINE, KERNEL_WENDLAND_C2"},
         BadCase{"run:\n  end_time: 1\n  endTime: 2\n", "run.end_time", 3, "given twice"},
         BadCase{"resolution:\n  dx: 0.01\n  particles_across_slide: 10\n", "resolution.particles_across_slide", 3,
                 "only one of the 'spacing' choices"},

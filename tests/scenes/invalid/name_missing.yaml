@@ -33,5 +33,5 @@ slides:
 gauges:
 - {name: g1, x: 1.5}
 probes:
-- {name: front, kind: SLIDE_FRONT}
+- {name: front, kind: PROBE_KIND_SLIDE_FRONT}
 run: {end_time: 1.0}

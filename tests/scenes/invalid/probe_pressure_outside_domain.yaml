@@ -35,6 +35,6 @@ gauges:
 - {name: g1, x: 1.5}
 probes:
 - name: p
-  kind: PRESSURE
+  kind: PROBE_KIND_PRESSURE
   position: {x: 3.0, y: 0.1}
 run: {end_time: 1.0}

@@ -34,6 +34,6 @@ slides:
 gauges:
 - {name: g1, x: 1.5}
 probes:
-- {name: front, kind: SLIDE_FRONT}
+- {name: front, kind: PROBE_KIND_SLIDE_FRONT}
 run: {end_time: 1.0}
 numerics: {smoothing_ratio: 3}

@@ -1,0 +1,55 @@
+#include "connection.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+namespace landslide::cli {
+namespace {
+
+std::string read_token() {
+  if (const char* t = std::getenv("LANDSLIDE_TOKEN"); t && *t) return t;
+  if (const char* f = std::getenv("LANDSLIDE_TOKEN_FILE"); f && *f) {
+    std::ifstream in(f);
+    std::string token;
+    std::getline(in, token);
+    return token;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string resolve_server(const std::string& flag) {
+  if (!flag.empty()) return flag;
+  if (const char* s = std::getenv("LANDSLIDE_SERVER"); s && *s) return s;
+  return "127.0.0.1:50051";
+}
+
+Connection::Connection(const GlobalOptions& options) : options_(options), token_(read_token()) {
+  grpc::ChannelArguments args;
+  args.SetMaxReceiveMessageSize(64 * 1024 * 1024);
+  auto channel = grpc::CreateCustomChannel(resolve_server(options.server), grpc::InsecureChannelCredentials(), args);
+  stub_ = v1::LandslideService::NewStub(channel);
+}
+
+std::unique_ptr<grpc::ClientContext> Connection::context() const {
+  auto ctx = std::make_unique<grpc::ClientContext>();
+  ctx->set_deadline(std::chrono::system_clock::now() +
+                    std::chrono::milliseconds(static_cast<long long>(options_.timeout * 1000.0)));
+  if (!token_.empty()) ctx->AddMetadata("authorization", "Bearer " + token_);
+  return ctx;
+}
+
+int report_rpc_error(const std::string& what, const grpc::Status& status) {
+  std::cerr << "landslide: " << what << ": " << status.error_message() << " (" << status.error_code() << ")\n";
+  switch (status.error_code()) {
+    case grpc::StatusCode::INVALID_ARGUMENT: return kInvalid;
+    case grpc::StatusCode::NOT_FOUND: return kNotFound;
+    case grpc::StatusCode::UNAVAILABLE:
+    case grpc::StatusCode::DEADLINE_EXCEEDED: return kUnavailable;
+    default: return kOther;
+  }
+}
+
+}  // namespace landslide::cli

@@ -1,0 +1,6 @@
+# Service tests: pytest against a real landslided (Debian's python3, never a pyenv shim).
+add_test(NAME python.service
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python.service PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LANDSLIDED=$<TARGET_FILE:landslided>;LANDSLIDE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  TIMEOUT 300)
