@@ -32,3 +32,7 @@ add_test(NAME cli.validate_json_override
 if(LANDSLIDE_BUILD_SERVER)
   add_subdirectory(service)
 endif()
+
+# The scene reference is generated from the proto; a stale committed copy fails here.
+add_test(NAME docs.scene_reference_up_to_date
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/docs/make_scene_reference.py --check)
