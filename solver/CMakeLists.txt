@@ -1,7 +1,16 @@
 # The solver library: geometry, scene model and validation, particles and physics.
-# Depends on Eigen (and later HDF5, OpenMP) only: never on protobuf, gRPC or SQLite.
+# Depends on Eigen, HDF5 and OpenMP only: never on protobuf, gRPC or SQLite.
+find_package(OpenMP REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
 add_library(landslide_solver STATIC
   geometry/polygon.cpp
+  io/hdf5.cpp
+  io/run_files.cpp
+  probes/probe_set.cpp
+  sim/run.cpp
+  sim/setup.cpp
+  sim/simulation.cpp
   screening/heller_hager.cpp
   scene/checker.cpp
   scene/estimate.cpp
@@ -12,7 +21,7 @@ add_library(landslide_solver STATIC
   scene/validate_materials.cpp
 )
 target_include_directories(landslide_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(landslide_solver PUBLIC Eigen3::Eigen PRIVATE landslide_warnings)
+target_link_libraries(landslide_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX hdf5::hdf5 PRIVATE landslide_warnings)
 
 # Scene files: YAML -> protobuf JSON mapping -> landslide.v1.Scenario -> scene::Scene.
 # Protobuf (messages only) lives here, outside the solver proper; still no gRPC.
@@ -26,5 +35,6 @@ target_include_directories(landslide_scenefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(landslide_scenefile PUBLIC landslide_solver landslide_proto
                       PRIVATE yaml-cpp landslide_warnings)
 
-add_executable(landslide-solve app/landslide_solve.cpp)
+add_executable(landslide-solve app/landslide_solve.cpp app/run_report.cpp)
+target_compile_definitions(landslide-solve PRIVATE LANDSLIDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(landslide-solve PRIVATE landslide_scenefile CLI11::CLI11 landslide_warnings)

@@ -1,39 +1,60 @@
 // landslide-solve: the stand-alone solver front end.
 //
 //   landslide-solve --validate SCENE.yaml [--json] [--set FIELD=VALUE]... [--max-particles N]
+//   landslide-solve SCENE.yaml --out RESULT.h5 [--threads N] [--set FIELD=VALUE]...
+//                   [--summary-json FILE] [--resume CHECKPOINT] [--quiet]
 //
-// Exit status: 0 valid, 2 invalid (or unreadable), 64 usage error.
-#include <CLI/CLI.hpp>
+// Exit status: 0 valid / completed, 1 the run failed (the guard stopped it), 2 invalid scene
+// or unusable input, 64 usage error, 130 stopped by a signal (checkpoint written).
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 
+#include "io/run_files.hpp"
+#include "run_report.hpp"
 #include "scenefile/report_text.hpp"
 #include "scenefile/scene_file.hpp"
 #include "scenefile/translate.hpp"
+#include "sim/run.hpp"
+#include "sim/setup.hpp"
 
-int main(int argc, char** argv) {
-  CLI::App app{"landslide-solve: validate (and, with the water solver, run) a landslide scene"};
-  std::string scene_path;
-  bool validate = false, json = false;
-  std::vector<std::string> overrides;
-  landslide::scene::Limits limits;
-  app.add_option("scene", scene_path, "scene file (YAML)")->required();
-  app.add_flag("--validate", validate, "check the scene and print the report with the cost estimate");
-  app.add_flag("--json", json, "print the report as JSON (landslide.v1.ValidationReport)");
-  app.add_option("--set", overrides, "override a field before validation, e.g. resolution.dx=0.005")
-      ->type_name("FIELD=VALUE");
-  app.add_option("--max-particles", limits.max_particles, "particle limit")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 64;
+#ifndef LANDSLIDE_VERSION
+#define LANDSLIDE_VERSION "0"
+#endif
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+class TerminalObserver final : public landslide::sim::Observer<2> {
+ public:
+  explicit TerminalObserver(bool bar) : bar_(bar) {}
+  void on_progress(const landslide::sim::Progress& p) override {
+    if (!bar_) return;
+    const int width = 30;
+    const int filled = static_cast<int>(p.fraction * width);
+    std::fprintf(stderr, "\r[%-*s] %5.1f%%  t = %.4f / %.4g s  step %lld  dt %.2e s  %.2f M particle-steps/s  ETA %.0f s ",
+                 width, std::string(static_cast<std::size_t>(filled), '#').c_str(), 100.0 * p.fraction, p.time,
+                 p.end_time, static_cast<long long>(p.step), p.dt, p.particle_steps_per_second / 1e6, p.eta_seconds);
+    std::fflush(stderr);
   }
-  if (!validate) {
-    std::cerr << "landslide-solve: this build checks scenes only; pass --validate\n";
-    return 64;
+  bool should_stop() override { return g_stop.load(); }
+  void finish() const {
+    if (bar_) std::fprintf(stderr, "\n");
   }
 
+ private:
+  bool bar_;
+};
+
+int validate_only(const std::string& scene_path, const std::vector<std::string>& overrides, bool json,
+                  const landslide::scene::Limits& limits) {
   const auto loaded = landslide::scenefile::load_scene_file(scene_path, overrides);
   const auto report = loaded.ok() ? landslide::scenefile::validate_scenario(loaded.scenario, limits)
                                   : landslide::scenefile::report_from_parse_issues(loaded.issues);
@@ -43,4 +64,98 @@ int main(int argc, char** argv) {
     std::cout << landslide::scenefile::format_report(report, scene_path, loaded.scenario.name());
   }
   return report.valid() ? 0 : 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"landslide-solve: validate and run a landslide-wave scene"};
+  std::string scene_path, out_path, summary_path, resume_path;
+  bool validate = false, json = false, quiet = false;
+  int threads = 0;
+  std::vector<std::string> overrides;
+  landslide::scene::Limits limits;
+  app.add_option("scene", scene_path, "scene file (YAML)")->required();
+  app.add_flag("--validate", validate, "check the scene and print the report with the cost estimate");
+  app.add_flag("--json", json, "with --validate: print the report as JSON (landslide.v1.ValidationReport)");
+  app.add_option("--set", overrides, "override a field first, e.g. resolution.dx=0.005")->type_name("FIELD=VALUE");
+  app.add_option("--max-particles", limits.max_particles, "particle limit")->capture_default_str();
+  app.add_option("--out", out_path, "result file (HDF5) to write");
+  app.add_option("--threads", threads, "worker threads (default: the scene's, else all cores)")->check(CLI::Range(0, 1024));
+  app.add_option("--summary-json", summary_path, "write the run summary as JSON to this file");
+  app.add_option("--resume", resume_path, "continue from this checkpoint (RESULT.h5.checkpoint.h5)");
+  app.add_flag("-q,--quiet", quiet, "no progress bar");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 64;
+  }
+  if (validate) return validate_only(scene_path, overrides, json, limits);
+  if (out_path.empty()) {
+    std::cerr << "landslide-solve: give --out RESULT.h5 to run, or --validate to check the scene\n";
+    return 64;
+  }
+
+  const auto loaded = landslide::scenefile::load_scene_file(scene_path, overrides);
+  const auto report = loaded.ok() ? landslide::scenefile::validate_scenario(loaded.scenario, limits)
+                                  : landslide::scenefile::report_from_parse_issues(loaded.issues);
+  if (!report.valid()) {
+    std::cerr << landslide::scenefile::format_report(report, scene_path, loaded.scenario.name());
+    return 2;
+  }
+  const auto scene = landslide::scenefile::to_scene(loaded.scenario);
+  landslide::sim::Setup2 setup;
+  try {
+    setup = landslide::sim::setup_2d(scene);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "landslide-solve: " << scene_path << ": " << e.what() << "\n";
+    return 2;
+  }
+  if (threads > 0) setup.config.threads = threads;
+
+  landslide::io::RunMetadata meta;
+  meta.scenario_json = landslide::scenefile::scenario_to_json(loaded.scenario, false);
+  meta.scenario_name = loaded.scenario.name();
+  meta.solver_version = LANDSLIDE_VERSION;
+  meta.physics = setup.config.plan.describe();
+  meta.kernel = scene.numerics.kernel == landslide::scene::Kernel::WendlandC2 ? "wendland_c2" : "cubic_spline";
+  meta.integrator = "kick_drift_kick";
+
+  landslide::sim::Simulation<2> sim(setup.config, setup.particles);
+  landslide::probes::ProbeSet<2> probes(setup.config);
+  landslide::io::RunFiles<2> files(out_path, meta);
+  if (!resume_path.empty()) {
+    try {
+      landslide::io::restore_checkpoint(resume_path, meta.scenario_json, sim, probes);
+    } catch (const std::exception& e) {
+      std::cerr << "landslide-solve: cannot resume: " << e.what() << "\n";
+      return 2;
+    }
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  TerminalObserver observer(!quiet && isatty(STDERR_FILENO));
+  landslide::sim::RunOutcome outcome;
+  try {
+    outcome = landslide::sim::run(sim, probes, &files, observer);
+  } catch (const std::exception& e) {
+    observer.finish();
+    std::cerr << "landslide-solve: " << e.what() << "\n";
+    return 1;
+  }
+  observer.finish();
+  if (outcome.status == landslide::sim::RunStatus::Failed) {
+    std::cerr << "landslide-solve: run failed: " << outcome.diagnostic->message() << "\n";
+    return 1;
+  }
+  const double threshold = std::max(1e-3, 0.25 * setup.config.dx);
+  files.write_result(sim, probes, outcome, threshold);
+  const std::string summary = landslide::app::summary_json(sim, probes, outcome, threshold, out_path);
+  if (!summary_path.empty()) {
+    std::ofstream(summary_path) << summary << "\n";
+  }
+  std::cout << landslide::app::summary_text(sim, probes, outcome, threshold, out_path);
+  return outcome.status == landslide::sim::RunStatus::Stopped ? 130 : 0;
 }

@@ -170,7 +170,7 @@ struct Numerics {
   double cfl = 0.0;
   DensityDiffusion density_diffusion = DensityDiffusion::Fourtakas;
   double density_diffusion_delta = 0.0;
-  Integrator integrator = Integrator::PredictorCorrector;
+  Integrator integrator = Integrator::KickDriftKick;
   double soil_artificial_viscosity = 0.0;
   StressRegularisation stress_regularisation = StressRegularisation::Diffusion;
   double stress_diffusion_zeta = 0.0;

@@ -149,8 +149,8 @@ scene::Numerics numerics(const v1::Numerics& n) {
     default: out.density_diffusion = scene::DensityDiffusion::Fourtakas; break;
   }
   out.density_diffusion_delta = n.has_density_diffusion_delta() ? n.density_diffusion_delta() : d::density_diffusion_delta;
-  out.integrator = n.integrator() == v1::INTEGRATOR_KICK_DRIFT_KICK ? scene::Integrator::KickDriftKick
-                                                                     : scene::Integrator::PredictorCorrector;
+  out.integrator = n.integrator() == v1::INTEGRATOR_PREDICTOR_CORRECTOR ? scene::Integrator::PredictorCorrector
+                                                                         : scene::Integrator::KickDriftKick;
   out.soil_artificial_viscosity = n.has_soil_artificial_viscosity() ? n.soil_artificial_viscosity()
                                                                     : d::soil_artificial_viscosity;
   switch (n.stress_regularisation()) {

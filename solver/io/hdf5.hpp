@@ -1,0 +1,62 @@
+#pragma once
+// A thin RAII layer over the HDF5 C API: handles that close themselves, and the few
+// write/read helpers the result, snapshot and checkpoint files need. Errors throw
+// std::runtime_error naming the file and object.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace landslide::io {
+
+class H5Handle {
+ public:
+  H5Handle() = default;
+  H5Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  H5Handle(const H5Handle&) = delete;
+  H5Handle& operator=(const H5Handle&) = delete;
+  H5Handle(H5Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  H5Handle& operator=(H5Handle&& o) noexcept {
+    reset();
+    id_ = o.id_;
+    close_ = o.close_;
+    o.id_ = -1;
+    return *this;
+  }
+  ~H5Handle() { reset(); }
+  hid_t get() const { return id_; }
+  explicit operator bool() const { return id_ >= 0; }
+  void reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = -1;
+  }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+H5Handle create_file(const std::string& path);  // truncates
+H5Handle open_file_read(const std::string& path);
+H5Handle create_group(hid_t parent, const std::string& name);
+H5Handle open_group(hid_t parent, const std::string& name);
+bool exists(hid_t parent, const std::string& path);
+
+// Datasets: rows x cols (cols = 0 for 1-D). Chunked and deflate-compressed when large.
+void write_f64(hid_t parent, const std::string& name, const double* data, std::size_t rows, std::size_t cols = 0);
+void write_i32(hid_t parent, const std::string& name, const std::int32_t* data, std::size_t rows);
+void write_u8(hid_t parent, const std::string& name, const std::uint8_t* data, std::size_t rows);
+// Reads a dataset of the expected shape into `out` (bytes = rows * cols * element size).
+void read_into(hid_t parent, const std::string& name, hid_t mem_type, void* out, std::size_t expected_elements);
+std::vector<double> read_f64(hid_t parent, const std::string& name);
+std::size_t dataset_rows(hid_t parent, const std::string& name);
+
+void set_attr(hid_t obj, const std::string& name, double value);
+void set_attr(hid_t obj, const std::string& name, std::int64_t value);
+void set_attr(hid_t obj, const std::string& name, const std::string& value);  // variable-length UTF-8
+double get_attr_f64(hid_t obj, const std::string& name);
+std::int64_t get_attr_i64(hid_t obj, const std::string& name);
+std::string get_attr_str(hid_t obj, const std::string& name);
+
+}  // namespace landslide::io

@@ -1,0 +1,264 @@
+#include "io/run_files.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <stdexcept>
+
+#include "io/hdf5.hpp"
+
+namespace landslide::io {
+
+namespace fs = std::filesystem;
+using sph::Field;
+
+namespace {
+
+std::string now_iso8601() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string scenario_hash(const std::string& json) { return std::to_string(std::hash<std::string>{}(json)); }
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : "; ") + s;
+  return out;
+}
+
+// ParaView's XDMF reader wants XYZ: pad 2D vectors with z = 0.
+template <int D>
+std::vector<double> as_xyz(const sph::Vec<D>* v, std::size_t n) {
+  std::vector<double> out(3 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < D; ++a) out[3 * i + static_cast<std::size_t>(a)] = v[i][a];
+  }
+  return out;
+}
+
+hid_t mem_type(sph::ScalarType t) {
+  switch (t) {
+    case sph::ScalarType::F64: return H5T_NATIVE_DOUBLE;
+    case sph::ScalarType::I32: return H5T_NATIVE_INT32;
+    case sph::ScalarType::U8: return H5T_NATIVE_UINT8;
+  }
+  return H5T_NATIVE_DOUBLE;
+}
+
+void atomic_replace(const std::string& tmp, const std::string& target) {
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) throw std::runtime_error("cannot move " + tmp + " to " + target + ": " + ec.message());
+}
+
+}  // namespace
+
+template <int D>
+RunFiles<D>::RunFiles(std::string result_path, RunMetadata meta)
+    : result_(std::move(result_path)), meta_(std::move(meta)) {
+  const fs::path r(result_);
+  snapshot_dir_ = (r.parent_path() / (r.filename().string() + ".snapshots")).string();
+}
+
+template <int D>
+void RunFiles<D>::snapshot(const sim::Simulation<D>& sim, int index) {
+  fs::create_directories(snapshot_dir_);
+  char name[32];
+  std::snprintf(name, sizeof name, "snap_%05d.h5", index);
+  const std::string path = (fs::path(snapshot_dir_) / name).string();
+  const auto& store = sim.particles();
+  const std::size_t n = store.size();
+  {
+    H5Handle file = create_file(path + ".tmp");
+    set_attr(file.get(), "time", sim.time());
+    set_attr(file.get(), "step", static_cast<std::int64_t>(sim.step_count()));
+    H5Handle g = create_group(file.get(), "particles");
+    for (const sph::FieldSpec& s : sph::kFieldTable) {
+      if (!s.output) continue;
+      const std::string field(s.name);
+      if (s.components == 0) {
+        const auto xyz = as_xyz<D>(store.vec(s.field), n);
+        write_f64(g.get(), field, xyz.data(), n, 3);
+      } else if (s.type == sph::ScalarType::F64) {
+        write_f64(g.get(), field, store.f64(s.field), n);
+      } else if (s.type == sph::ScalarType::I32) {
+        write_i32(g.get(), field, store.i32(s.field), n);
+      } else {
+        write_u8(g.get(), field, store.u8(s.field), n);
+      }
+    }
+  }
+  atomic_replace(path + ".tmp", path);
+  const std::string rel = (fs::path(fs::path(snapshot_dir_).filename()) / name).string();
+  snapshots_.push_back({index, sim.time(), n, rel});
+  write_xdmf();
+}
+
+template <int D>
+void RunFiles<D>::write_xdmf() const {
+  const std::string path = result_.substr(0, result_.size() - (result_.ends_with(".h5") ? 3 : 0)) + ".xdmf";
+  std::ofstream x(path + ".tmp");
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+       "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& s : snapshots_) {
+    const std::string n = std::to_string(s.particles);
+    x << "   <Grid Name=\"snap" << s.index << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << s.time << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
+      << "    <Geometry GeometryType=\"XYZ\">\n"
+      << "     <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file
+      << ":/particles/position</DataItem>\n    </Geometry>\n";
+    for (const sph::FieldSpec& f : sph::kFieldTable) {
+      if (!f.output || f.field == Field::Position) continue;
+      const bool vector = f.components == 0;
+      const char* number = f.type == sph::ScalarType::F64 ? "Float" : (f.type == sph::ScalarType::I32 ? "Int" : "UChar");
+      const int precision = static_cast<int>(sph::scalar_bytes(f.type));
+      x << "    <Attribute Name=\"" << f.name << "\" AttributeType=\"" << (vector ? "Vector" : "Scalar")
+        << "\" Center=\"Node\">\n     <DataItem Dimensions=\"" << n << (vector ? " 3" : "") << "\" NumberType=\""
+        << number << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << s.file << ":/particles/" << f.name
+        << "</DataItem>\n    </Attribute>\n";
+    }
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  x.close();
+  atomic_replace(path + ".tmp", path);
+}
+
+template <int D>
+void RunFiles<D>::checkpoint(const sim::Simulation<D>& sim, const probes::ProbeSet<D>& probes) {
+  const std::string path = checkpoint_path();
+  const auto& store = sim.particles();
+  {
+    H5Handle file = create_file(path + ".tmp");
+    set_attr(file.get(), "format", std::string("landslide-checkpoint/1"));
+    set_attr(file.get(), "scenario_hash", scenario_hash(meta_.scenario_json));
+    set_attr(file.get(), "time", sim.time());
+    set_attr(file.get(), "dt", sim.dt());
+    set_attr(file.get(), "step", static_cast<std::int64_t>(sim.step_count()));
+    set_attr(file.get(), "particles", static_cast<std::int64_t>(store.size()));
+    set_attr(file.get(), "dimension", static_cast<std::int64_t>(D));
+    H5Handle fields = create_group(file.get(), "fields");
+    for (const sph::FieldSpec& s : sph::kFieldTable) {
+      if (!s.checkpoint) continue;
+      // Stored as raw elements (vectors flattened), read back into the same layout.
+      const std::size_t elems = store.size() * static_cast<std::size_t>(sph::ParticleStore<D>::components(s));
+      const std::string name(s.name);
+      if (s.type == sph::ScalarType::F64) write_f64(fields.get(), name, reinterpret_cast<const double*>(store.raw(s.field)), elems);
+      else if (s.type == sph::ScalarType::I32) write_i32(fields.get(), name, store.i32(s.field), elems);
+      else write_u8(fields.get(), name, store.u8(s.field), elems);
+    }
+    H5Handle pg = create_group(file.get(), "probes");
+    for (std::size_t k = 0; k < probes.series().size(); ++k) {
+      const auto& s = probes.series()[k];
+      H5Handle g = create_group(pg.get(), std::to_string(k));
+      set_attr(g.get(), "name", s.name);
+      set_attr(g.get(), "taken", static_cast<std::int64_t>(s.taken));
+      write_f64(g.get(), "t", s.t.data(), s.t.size());
+      write_f64(g.get(), "values", s.values.data(), s.values.size());
+    }
+  }
+  atomic_replace(path + ".tmp", path);
+}
+
+template <int D>
+void restore_checkpoint(const std::string& path, const std::string& scenario_json, sim::Simulation<D>& sim,
+                        probes::ProbeSet<D>& probes) {
+  H5Handle file = open_file_read(path);
+  if (get_attr_str(file.get(), "format") != "landslide-checkpoint/1") {
+    throw std::runtime_error(path + " is not a landslide checkpoint");
+  }
+  if (get_attr_str(file.get(), "scenario_hash") != scenario_hash(scenario_json)) {
+    throw std::runtime_error(path + " was written for a different scenario");
+  }
+  auto& store = sim.particles();
+  if (get_attr_i64(file.get(), "particles") != static_cast<std::int64_t>(store.size()) ||
+      get_attr_i64(file.get(), "dimension") != D) {
+    throw std::runtime_error(path + " holds a different number of particles");
+  }
+  H5Handle fields = open_group(file.get(), "fields");
+  for (const sph::FieldSpec& s : sph::kFieldTable) {
+    if (!s.checkpoint) continue;
+    const std::size_t elems = store.size() * static_cast<std::size_t>(sph::ParticleStore<D>::components(s));
+    read_into(fields.get(), std::string(s.name), mem_type(s.type), store.raw(s.field), elems);
+  }
+  H5Handle pg = open_group(file.get(), "probes");
+  for (std::size_t k = 0; k < probes.series().size(); ++k) {
+    auto& s = probes.series()[k];
+    H5Handle g = open_group(pg.get(), std::to_string(k));
+    if (get_attr_str(g.get(), "name") != s.name) throw std::runtime_error(path + ": probe list differs");
+    s.taken = get_attr_i64(g.get(), "taken");
+    s.t = read_f64(g.get(), "t");
+    s.values = read_f64(g.get(), "values");
+  }
+  sim.restore(get_attr_f64(file.get(), "time"), get_attr_f64(file.get(), "dt"), get_attr_i64(file.get(), "step"));
+}
+
+template <int D>
+void RunFiles<D>::write_result(const sim::Simulation<D>& sim, const probes::ProbeSet<D>& probes,
+                               const sim::RunOutcome& outcome, double threshold) const {
+  const std::string tmp = result_ + ".tmp";
+  {
+    H5Handle file = create_file(tmp);
+    const hid_t f = file.get();
+    const auto& c = sim.config();
+    set_attr(f, "format_version", std::string("landslide-result/1"));
+    set_attr(f, "solver_version", meta_.solver_version);
+    set_attr(f, "scenario", meta_.scenario_json);
+    set_attr(f, "scenario_name", meta_.scenario_name);
+    set_attr(f, "created", now_iso8601());
+    set_attr(f, "status", std::string(outcome.status == sim::RunStatus::Completed ? "completed" : "stopped"));
+    set_attr(f, "wall_seconds", outcome.wall_seconds);
+    set_attr(f, "steps", static_cast<std::int64_t>(sim.step_count()));
+    set_attr(f, "simulated_time", sim.time());
+    set_attr(f, "particles", static_cast<std::int64_t>(sim.size()));
+    set_attr(f, "water_particles", static_cast<std::int64_t>(sim.fluid_count()));
+    set_attr(f, "particle_steps_per_second", outcome.particle_steps_per_second);
+    set_attr(f, "physics", join(meta_.physics));
+    set_attr(f, "kernel", meta_.kernel);
+    set_attr(f, "integrator", meta_.integrator);
+    set_attr(f, "dx", c.dx);
+    set_attr(f, "smoothing_length", c.h);
+    set_attr(f, "sound_speed", c.water.c0);
+    set_attr(f, "still_water_level", c.still_water_level);
+
+    H5Handle gauges = create_group(f, "gauges");
+    H5Handle probe_group = create_group(f, "probes");
+    for (const auto& s : probes.series()) {
+      H5Handle g = create_group(s.gauge ? gauges.get() : probe_group.get(), s.name);
+      write_f64(g.get(), "t", s.t.data(), s.t.size());
+      if (s.gauge) {
+        write_f64(g.get(), "eta", s.values.data(), s.t.size());
+        set_attr(g.get(), "x", s.x);
+        const auto sum = probes::ProbeSet<D>::summarise(s, threshold);
+        set_attr(g.get(), "max_crest", sum.max_crest);
+        set_attr(g.get(), "min_trough", sum.min_trough);
+        set_attr(g.get(), "arrival_time", sum.arrival_time);
+        set_attr(g.get(), "arrival_threshold", sum.threshold);
+        set_attr(g.get(), "units", std::string("m"));
+      } else {
+        write_f64(g.get(), "value", s.values.data(), s.t.size(), s.columns > 1 ? static_cast<std::size_t>(s.columns) : 0);
+        set_attr(g.get(), "units", s.units);
+        set_attr(g.get(), "columns", join(s.column_names));
+      }
+    }
+    H5Handle snaps = create_group(f, "snapshots");
+    for (const auto& s : snapshots_) {
+      const std::string link = std::to_string(s.index);
+      H5Lcreate_external(s.file.c_str(), "/particles", snaps.get(), link.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+    }
+  }
+  atomic_replace(tmp, result_);
+}
+
+template class RunFiles<2>;
+template class RunFiles<3>;
+template void restore_checkpoint<2>(const std::string&, const std::string&, sim::Simulation<2>&, probes::ProbeSet<2>&);
+template void restore_checkpoint<3>(const std::string&, const std::string&, sim::Simulation<3>&, probes::ProbeSet<3>&);
+
+}  // namespace landslide::io

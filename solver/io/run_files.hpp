@@ -1,0 +1,65 @@
+#pragma once
+// The files of a run, all HDF5 (layout in docs/API.md "Result file"):
+//   RESULT.h5                    metadata attributes, /gauges/<name>/{t,eta}, /probes/<name>/{t,value},
+//                                /snapshots/<k> (external links into the snapshot files)
+//   RESULT.snapshots/snap_<k>.h5 one self-contained file per snapshot (/particles/...)
+//   RESULT.xdmf                  XDMF 3 temporal collection over the snapshots, for ParaView
+//   RESULT.checkpoint.h5         the latest full integrator state (replaced atomically)
+// The result file is written last, through a temporary name, so a half-written result never
+// appears under RESULT.h5.
+#include <string>
+#include <vector>
+
+#include "probes/probe_set.hpp"
+#include "sim/run.hpp"
+
+namespace landslide::io {
+
+struct RunMetadata {
+  std::string scenario_json;   // the scenario as submitted (protobuf JSON)
+  std::string scenario_name;
+  std::string solver_version;
+  std::vector<std::string> physics;  // the active terms (PhysicsPlan::describe)
+  std::string kernel, integrator;
+};
+
+template <int D>
+class RunFiles final : public sim::Output<D> {
+ public:
+  RunFiles(std::string result_path, RunMetadata meta);
+
+  const std::string& result_path() const { return result_; }
+  std::string checkpoint_path() const { return result_ + ".checkpoint.h5"; }
+
+  void snapshot(const sim::Simulation<D>& sim, int index) override;
+  void checkpoint(const sim::Simulation<D>& sim, const probes::ProbeSet<D>& probes) override;
+
+  // Writes RESULT.h5 (after a completed or stopped run).
+  void write_result(const sim::Simulation<D>& sim, const probes::ProbeSet<D>& probes, const sim::RunOutcome& outcome,
+                    double gauge_threshold) const;
+
+ private:
+  void write_xdmf() const;
+
+  std::string result_;
+  std::string snapshot_dir_;
+  RunMetadata meta_;
+  struct SnapshotInfo {
+    int index;
+    double time;
+    std::size_t particles;
+    std::string file;  // relative to the result's directory
+  };
+  std::vector<SnapshotInfo> snapshots_;
+};
+
+// Restores a simulation and its probes from a checkpoint written for the same scenario.
+// Throws std::runtime_error when the file does not match (other scenario, other size).
+template <int D>
+void restore_checkpoint(const std::string& path, const std::string& scenario_json, sim::Simulation<D>& sim,
+                        probes::ProbeSet<D>& probes);
+
+extern template class RunFiles<2>;
+extern template class RunFiles<3>;
+
+}  // namespace landslide::io

@@ -1,0 +1,214 @@
+#include "probes/probe_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "physics/cubic_spline.hpp"
+#include "scene/particle_layout.hpp"
+
+namespace landslide::probes {
+
+using sph::Field;
+using sph::Vec;
+
+namespace {
+
+constexpr std::uint8_t kWater = static_cast<std::uint8_t>(scene::Phase::Water);
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+template <int D>
+Vec<D> point(const Eigen::Vector3d& p) {
+  Vec<D> v;
+  for (int a = 0; a < D; ++a) v[a] = p[a];
+  return v;
+}
+
+}  // namespace
+
+template <int D>
+ProbeSet<D>::ProbeSet(const sim::Config<D>& config) : config_(config) {
+  for (std::size_t g = 0; g < config.gauges.size(); ++g) {
+    Series s;
+    s.name = config.gauges[g].name;
+    s.gauge = true;
+    s.columns = 1;
+    s.column_names = {"eta"};
+    s.units = "m";
+    s.x = config.gauges[g].x;
+    s.interval = config.gauges[g].interval;
+    series_.push_back(s);
+    probe_of_series_.push_back(SIZE_MAX);
+  }
+  for (std::size_t p = 0; p < config.probes.size(); ++p) {
+    const auto& spec = config.probes[p];
+    Series s;
+    s.name = spec.name;
+    s.kind = spec.kind;
+    s.interval = spec.interval;
+    switch (spec.kind) {
+      case scene::ProbeKind::Pressure: s.units = "Pa"; s.column_names = {"pressure"}; break;
+      case scene::ProbeKind::Velocity: s.units = "m/s"; s.column_names = {"speed"}; break;
+      case scene::ProbeKind::SurgeFront: s.units = "m"; s.column_names = {"front_x"}; break;
+      case scene::ProbeKind::Energy:
+        s.units = D == 2 ? "J/m" : "J";
+        s.column_names = {"kinetic", "potential", "total"};
+        break;
+      default: s.units = ""; s.column_names = {"value"}; break;
+    }
+    s.columns = static_cast<int>(s.column_names.size());
+    series_.push_back(s);
+    probe_of_series_.push_back(p);
+  }
+}
+
+template <int D>
+int ProbeSet<D>::sample_due(const sim::Simulation<D>& sim) {
+  int taken = 0;
+  double row[3];
+  for (std::size_t k = 0; k < series_.size(); ++k) {
+    Series& s = series_[k];
+    // A sample is due once the time passes taken * interval (counted, not accumulated, so
+    // that sample times do not drift).
+    if (sim.time() + 1e-12 < static_cast<double>(s.taken) * s.interval) continue;
+    sample_value(sim, s, probe_of_series_[k], row);
+    s.t.push_back(sim.time());
+    s.values.insert(s.values.end(), row, row + s.columns);
+    // Catch up past sample times a long step may have jumped over.
+    s.taken = static_cast<std::int64_t>(std::floor(sim.time() / s.interval + 1e-9)) + 1;
+    ++taken;
+  }
+  return taken;
+}
+
+template <int D>
+double ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s, std::size_t probe_index,
+                                 double* out) const {
+  const auto& store = sim.particles();
+  const std::size_t n = store.size();
+  const Vec<D>* x = store.vec(Field::Position);
+  const Vec<D>* v = store.vec(Field::Velocity);
+  const double* rho = store.f64(Field::Density);
+  const double* p = store.f64(Field::Pressure);
+  const std::uint8_t* phase = store.u8(Field::Phase);
+  const double m = config_.water.mass;
+  const double h = config_.h;
+  const physics::CubicSpline<D> kernel(h);
+  const double reach = 2.0 * h;
+
+  if (s.gauge) {
+    // Water near the vertical line through the gauge, gathered once per sample.
+    column_.clear();
+    double y_lo = std::numeric_limits<double>::infinity(), y_hi = -y_lo;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (phase[i] != kWater || std::abs(x[i][0] - s.x) >= reach) continue;
+      column_.push_back(i);
+      y_lo = std::min(y_lo, x[i][1]);
+      y_hi = std::max(y_hi, x[i][1]);
+    }
+    out[0] = kNaN;
+    if (!(y_hi >= y_lo)) return out[0];
+    auto fraction = [&](double y) {
+      double f = 0.0;
+      for (const std::size_t i : column_) {
+        const double dx0 = s.x - x[i][0], dy = y - x[i][1];
+        if (std::abs(dy) >= reach) continue;
+        Vec<D> d = Vec<D>::Zero();
+        d[0] = dx0;
+        d[1] = dy;
+        f += m / rho[i] * kernel.w(d.norm());
+      }
+      return f;
+    };
+    // Walk down from above the highest particle until the fraction reaches ½, then
+    // interpolate linearly inside the last interval.
+    const double step = 0.25 * config_.dx;
+    double y_prev = y_hi + reach, f_prev = fraction(y_prev);
+    for (double y = y_prev - step; y >= y_lo - reach; y -= step) {
+      const double f = fraction(y);
+      if (f >= 0.5) {
+        const double surface = y + (y_prev - y) * (f - 0.5) / (f - f_prev);
+        out[0] = surface - config_.still_water_level;
+        return out[0];
+      }
+      y_prev = y;
+      f_prev = f;
+    }
+    return out[0];
+  }
+
+  const auto& spec = config_.probes[probe_index];
+  switch (spec.kind) {
+    case scene::ProbeKind::Pressure:
+    case scene::ProbeKind::Velocity: {
+      const Vec<D> at = point<D>(spec.position);
+      double w_sum = 0.0, f_sum = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (phase[i] != kWater) continue;
+        const double r = (x[i] - at).norm();
+        if (r >= reach) continue;
+        const double wv = m / rho[i] * kernel.w(r);
+        w_sum += wv;
+        f_sum += wv * (spec.kind == scene::ProbeKind::Pressure ? p[i] : v[i].norm());
+      }
+      out[0] = w_sum > 0.0 ? f_sum / w_sum : 0.0;
+      break;
+    }
+    case scene::ProbeKind::SurgeFront: {
+      double front = kNaN;
+      const Vec<D> lo = point<D>(spec.window_min), hi = point<D>(spec.window_max);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (phase[i] != kWater) continue;
+        bool inside = true;
+        for (int a = 0; a < D; ++a) inside = inside && x[i][a] >= lo[a] && x[i][a] <= hi[a];
+        if (inside && !(x[i][0] <= front)) front = x[i][0];
+      }
+      out[0] = front;
+      break;
+    }
+    case scene::ProbeKind::Energy: {
+      const double g = config_.gravity.norm();
+      const double y0 = config_.domain_lo[1];
+      double kinetic = 0.0, potential = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (phase[i] != kWater) continue;
+        kinetic += 0.5 * m * v[i].squaredNorm();
+        potential += m * g * (x[i][1] - y0);
+      }
+      out[0] = kinetic;
+      out[1] = potential;
+      out[2] = kinetic + potential;
+      break;
+    }
+    default:
+      out[0] = kNaN;  // slide probes: validation keeps them out of water-only runs
+      break;
+  }
+  return out[0];
+}
+
+template <int D>
+GaugeSummary ProbeSet<D>::summarise(const Series& gauge, double threshold) {
+  GaugeSummary sum;
+  sum.threshold = threshold;
+  bool any = false;
+  double base = 0.0;
+  for (std::size_t k = 0; k < gauge.t.size(); ++k) {
+    const double eta = gauge.values[k];
+    if (!std::isfinite(eta)) continue;
+    if (!any) {
+      sum.max_crest = sum.min_trough = base = eta;
+      any = true;
+    }
+    sum.max_crest = std::max(sum.max_crest, eta);
+    sum.min_trough = std::min(sum.min_trough, eta);
+    // Arrival: the surface first departs from its initial level by more than the threshold.
+    if (sum.arrival_time < 0.0 && std::abs(eta - base) > threshold) sum.arrival_time = gauge.t[k];
+  }
+  return sum;
+}
+
+template class ProbeSet<2>;
+template class ProbeSet<3>;
+
+}  // namespace landslide::probes

@@ -1,0 +1,66 @@
+#pragma once
+// In-run probes, each sampled at its own interval (after DualSPHysics' gauge family):
+//  * wave gauge: free-surface elevation η(t) at x — the highest point on the vertical where
+//    the kernel-summed water fraction Σⱼ Vⱼ W(|x − xⱼ|) reaches ½, minus the still-water level
+//    (NaN while the gauge is dry);
+//  * pressure / velocity: Shepard interpolation Σ fⱼ Vⱼ Wⱼ / Σ Vⱼ Wⱼ from water within 2h (0 if dry);
+//  * surge front: max x of water inside the probe's window (NaN if none);
+//  * energy: kinetic ½ Σ m v², potential Σ m |g| (y − y_min), total (J per metre in 2D).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/config.hpp"
+#include "sim/simulation.hpp"
+
+namespace landslide::probes {
+
+struct Series {
+  std::string name;
+  scene::ProbeKind kind = scene::ProbeKind::Unspecified;  // Unspecified for wave gauges
+  bool gauge = false;
+  int columns = 1;
+  std::vector<std::string> column_names;
+  std::string units;
+  double x = 0.0;  // gauge position
+  double interval = 0.0;
+  std::int64_t taken = 0;  // samples so far (the next one is due at taken * interval)
+  std::vector<double> t;
+  std::vector<double> values;  // t.size() * columns, row-major
+};
+
+struct GaugeSummary {
+  double max_crest = 0.0;     // m above still water
+  double min_trough = 0.0;    // m (negative)
+  double arrival_time = -1.0; // s, first |η| above the threshold; −1 if never
+  double threshold = 0.0;     // m
+};
+
+template <int D>
+class ProbeSet {
+ public:
+  explicit ProbeSet(const sim::Config<D>& config);
+
+  // Samples every series whose next sample time has been reached (call after each step).
+  // Returns the number of samples taken.
+  int sample_due(const sim::Simulation<D>& sim);
+
+  std::vector<Series>& series() { return series_; }
+  const std::vector<Series>& series() const { return series_; }
+
+  // Extremes and arrival (first departure of η from its initial value by > threshold).
+  static GaugeSummary summarise(const Series& gauge, double threshold);
+
+ private:
+  double sample_value(const sim::Simulation<D>& sim, const Series& s, std::size_t probe_index, double* out) const;
+
+  sim::Config<D> config_;
+  std::vector<Series> series_;
+  std::vector<std::size_t> probe_of_series_;  // index into config_.probes, or SIZE_MAX for gauges
+  mutable std::vector<std::size_t> column_;  // gauge scratch; grows once, then reused
+};
+
+extern template class ProbeSet<2>;
+extern template class ProbeSet<3>;
+
+}  // namespace landslide::probes

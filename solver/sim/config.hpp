@@ -1,0 +1,77 @@
+#pragma once
+// What a run needs, resolved from a validated scene: the physics plan (only the terms and
+// time-step limits the scene needs), numerics, probes and run control, in plain numbers.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "physics/damping_zone.hpp"
+#include "scene/scene.hpp"
+#include "sph/vec.hpp"
+
+namespace landslide::sim {
+
+struct WaterModel {
+  double rho0 = 1000.0;
+  double c0 = 0.0;
+  double mass = 0.0;  // every water particle: ρ0 Δx^D
+  bool laminar = false;
+  double alpha = 0.0, beta = 0.0;  // Monaghan
+  double nu = 0.0;                 // laminar kinematic viscosity
+  scene::DensityDiffusion diffusion = scene::DensityDiffusion::Fourtakas;
+  double delta = 0.1;
+};
+
+// The terms a scene switches on. A water-only scene costs exactly a water solver.
+struct PhysicsPlan {
+  bool water = false;
+  bool soil = false;  // Drucker–Prager slides (not yet integrated: validation refuses them)
+  bool damping = false;
+  std::vector<std::string> describe() const;
+};
+
+struct GaugeSpec {
+  std::string name;
+  double x = 0.0;
+  double interval = 0.0;
+};
+
+struct ProbeSpec {
+  std::string name;
+  scene::ProbeKind kind = scene::ProbeKind::Unspecified;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d window_min = Eigen::Vector3d::Zero(), window_max = Eigen::Vector3d::Zero();
+  double interval = 0.0;
+};
+
+template <int D>
+struct Config {
+  PhysicsPlan plan;
+  double dx = 0.0, h = 0.0;
+  scene::Kernel kernel = scene::Kernel::CubicSpline;
+  scene::Integrator integrator = scene::Integrator::KickDriftKick;
+  double cfl = 0.2;
+  sph::Vec<D> gravity = sph::Vec<D>::Zero();
+  sph::Vec<D> grid_lo = sph::Vec<D>::Zero(), grid_hi = sph::Vec<D>::Zero();
+  sph::Vec<D> domain_lo = sph::Vec<D>::Zero(), domain_hi = sph::Vec<D>::Zero();
+  WaterModel water;
+  std::vector<physics::DampingZone> damping;
+  double still_water_level = 0.0;
+  double end_time = 0.0, output_interval = 0.0, checkpoint_interval = 0.0;
+  int threads = 0;
+  int sort_interval = 10;
+  std::vector<GaugeSpec> gauges;
+  std::vector<ProbeSpec> probes;
+  // Guard: a particle faster than this is a blow-up, not physics.
+  double speed_limit = 0.0;
+};
+
+template <int D>
+struct InitialParticles {
+  std::vector<sph::Vec<D>> x, v;
+  std::vector<double> rho, p;
+  std::vector<std::uint8_t> phase, flags;
+  std::size_t size() const { return x.size(); }
+};
+
+}  // namespace landslide::sim

@@ -1,0 +1,89 @@
+#include "sim/run.hpp"
+
+#include <cmath>
+
+namespace landslide::sim {
+namespace {
+
+// Index of the next periodic event after a (re)start at time t: events fire at k·interval,
+// the first at t = 0, so a run resumed at t has already fired floor(t/interval) + 1 of them.
+int next_index(double t, double interval) {
+  if (!(interval > 0.0)) return -1;
+  return t <= 0.0 ? 0 : static_cast<int>(std::floor(t / interval + 1e-9)) + 1;
+}
+
+}  // namespace
+
+template <int D>
+RunOutcome run(Simulation<D>& sim, probes::ProbeSet<D>& probes, Output<D>* output, Observer<D>& observer,
+               const RunOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto& c = sim.config();
+  const auto start = clock::now();
+  auto last_progress = start;
+  const std::int64_t first_step = sim.step_count();
+  const double first_time = sim.time();
+  int snapshot = next_index(sim.time(), c.output_interval);
+  int checkpoint = sim.time() > 0.0 ? next_index(sim.time(), c.checkpoint_interval) : 1;
+  RunOutcome out;
+
+  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+  auto progress = [&] {
+    Progress p;
+    p.time = sim.time();
+    p.end_time = c.end_time;
+    p.dt = sim.dt();
+    p.step = sim.step_count();
+    p.fraction = std::min(1.0, sim.time() / c.end_time);
+    p.wall_seconds = elapsed();
+    const double done = sim.time() - first_time;
+    p.eta_seconds = done > 0.0 ? p.wall_seconds * (c.end_time - sim.time()) / done : 0.0;
+    const auto steps = static_cast<double>(sim.step_count() - first_step);
+    p.particle_steps_per_second = p.wall_seconds > 0.0 ? steps * static_cast<double>(sim.size()) / p.wall_seconds : 0.0;
+    return p;
+  };
+  auto periodic_output = [&] {
+    if (output && snapshot >= 0 && sim.time() + 1e-12 >= snapshot * c.output_interval) {
+      output->snapshot(sim, snapshot);
+      snapshot = next_index(sim.time(), c.output_interval);
+    }
+    if (output && c.checkpoint_interval > 0.0 && sim.time() + 1e-12 >= checkpoint * c.checkpoint_interval) {
+      output->checkpoint(sim, probes);
+      checkpoint = next_index(sim.time(), c.checkpoint_interval);
+    }
+  };
+
+  if (const int n = probes.sample_due(sim)) observer.on_samples(probes, n);
+  periodic_output();
+  observer.on_progress(progress());
+
+  while (sim.time() < c.end_time - 1e-12) {
+    if (observer.should_stop()) {
+      out.status = RunStatus::Stopped;
+      if (output) output->checkpoint(sim, probes);
+      break;
+    }
+    if (auto d = sim.step()) {
+      out.status = RunStatus::Failed;
+      out.diagnostic = d;
+      break;
+    }
+    if (const int n = probes.sample_due(sim)) observer.on_samples(probes, n);
+    periodic_output();
+    if (std::chrono::duration<double>(clock::now() - last_progress).count() >= options.progress_interval) {
+      last_progress = clock::now();
+      observer.on_progress(progress());
+    }
+  }
+  const Progress last = progress();
+  if (out.status != RunStatus::Failed) observer.on_progress(last);
+  out.steps = sim.step_count() - first_step;
+  out.wall_seconds = last.wall_seconds;
+  out.particle_steps_per_second = last.particle_steps_per_second;
+  return out;
+}
+
+template RunOutcome run<2>(Simulation<2>&, probes::ProbeSet<2>&, Output<2>*, Observer<2>&, const RunOptions&);
+template RunOutcome run<3>(Simulation<3>&, probes::ProbeSet<3>&, Output<3>*, Observer<3>&, const RunOptions&);
+
+}  // namespace landslide::sim

@@ -1,0 +1,305 @@
+#include "sim/simulation.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "physics/adami_wall.hpp"
+#include "physics/artificial_viscosity.hpp"
+#include "physics/continuity.hpp"
+#include "physics/cubic_spline.hpp"
+#include "physics/density_diffusion.hpp"
+#include "physics/laminar_viscosity.hpp"
+#include "physics/pressure_gradient.hpp"
+#include "physics/wendland_c2.hpp"
+#include "scene/particle_layout.hpp"
+
+namespace landslide::sim {
+
+using sph::Field;
+using sph::Vec;
+
+namespace {
+
+constexpr std::uint8_t kWater = static_cast<std::uint8_t>(scene::Phase::Water);
+constexpr std::uint8_t kWall = static_cast<std::uint8_t>(scene::Phase::Wall);
+
+const char* phase_name(std::uint8_t p) {
+  switch (static_cast<scene::Phase>(p)) {
+    case scene::Phase::Water: return "water";
+    case scene::Phase::Soil: return "soil";
+    case scene::Phase::Rigid: return "rigid";
+    case scene::Phase::Wall: return "wall";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string Diagnostic::message() const {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s at t = %.6g s: particle %lld (%s) near x = %.4g, y = %.4g", quantity.c_str(), time,
+                static_cast<long long>(particle), phase.c_str(), x, y);
+  std::string out = buf;
+  if (value != 0.0) {
+    std::snprintf(buf, sizeof buf, " (value %.4g)", value);
+    out += buf;
+  }
+  if (!advice.empty()) out += "; " + advice;
+  return out;
+}
+
+template <int D>
+Simulation<D>::Simulation(Config<D> config, const InitialParticles<D>& init)
+    : config_(std::move(config)),
+      eos_(config_.water.rho0, config_.water.c0 > 0 ? config_.water.c0 : 1.0),
+      store_(init.size()),
+      grid_(config_.grid_lo, config_.grid_hi, 2.0 * config_.h, init.size()),
+      order_(init.size(), 0) {
+  Vec<D>* x = store_.vec(Field::Position);
+  Vec<D>* v = store_.vec(Field::Velocity);
+  double* rho = store_.f64(Field::Density);
+  double* p = store_.f64(Field::Pressure);
+  std::uint8_t* phase = store_.u8(Field::Phase);
+  std::uint8_t* flags = store_.u8(Field::Flags);
+  std::int32_t* id = store_.i32(Field::Id);
+  for (std::size_t i = 0; i < init.size(); ++i) {
+    x[i] = init.x[i];
+    v[i] = init.v[i];
+    rho[i] = init.rho[i];
+    p[i] = init.p[i];
+    phase[i] = init.phase[i];
+    flags[i] = init.flags[i];
+    id[i] = static_cast<std::int32_t>(i);
+    if (phase[i] == kWater) ++fluid_count_;
+  }
+  // Rates at t = 0, so that the first half kick has them.
+  std::copy(v, v + init.size(), store_.vec(Field::VelocityPred));
+  std::copy(rho, rho + init.size(), store_.f64(Field::DensityPred));
+  evaluate_rates();
+  initial_problem_ = check_and_choose_dt();
+  if (!initial_problem_ && outside_ >= 0) {
+    initial_problem_ = diagnose(static_cast<std::size_t>(outside_), "outside the domain at t = 0", 0.0,
+                                "the initial layout does not fit the neighbour grid");
+  }
+}
+
+template <int D>
+void Simulation<D>::restore(double time, double dt, std::int64_t step) {
+  time_ = time;
+  dt_ = dt;
+  step_ = step;
+}
+
+template <int D>
+void Simulation<D>::evaluate_rates() {
+  if (config_.kernel == scene::Kernel::WendlandC2) {
+    evaluate(physics::WendlandC2<D>(config_.h));
+  } else {
+    evaluate(physics::CubicSpline<D>(config_.h));
+  }
+}
+
+template <int D>
+template <typename Kernel>
+void Simulation<D>::evaluate(const Kernel& kernel) {
+  const std::size_t n = store_.size();
+  const Vec<D>* x = store_.vec(Field::Position);
+  Vec<D>* vp = store_.vec(Field::VelocityPred);
+  double* rp = store_.f64(Field::DensityPred);
+  double* p = store_.f64(Field::Pressure);
+  Vec<D>* a = store_.vec(Field::Acceleration);
+  double* drho = store_.f64(Field::DensityRate);
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  const std::uint8_t* flags = store_.u8(Field::Flags);
+  const WaterModel& w = config_.water;
+  const double m = w.mass;
+  const double support2 = std::pow(Kernel::support * config_.h, 2);
+  const Vec<D> g = config_.gravity;
+  const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
+
+  outside_ = grid_.build(x, n);
+
+  // Fluid pressure from the predicted density.
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (phase[i] == kWater) p[i] = eos_.pressure(rp[i]);
+  }
+
+  // Walls: pressure, density and (no-slip) velocity extrapolated from the fluid.
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (phase[i] != kWall) continue;
+    physics::AdamiWallSums<D> sums;
+    const Vec<D> xi = x[i];
+    grid_.for_each_neighbour(i, [&](std::size_t j) {
+      if (phase[j] != kWater) return;
+      const Vec<D> xij = xi - x[j];
+      const double r2 = xij.squaredNorm();
+      if (r2 >= support2) return;
+      sums.add(kernel.w(std::sqrt(r2)), p[j], rp[j], xij, vp[j]);
+    });
+    // Negative extrapolated pressure would glue fluid to the wall: clamp at 0.
+    const double pw = std::max(0.0, sums.pressure(g));
+    p[i] = pw;
+    rp[i] = eos_.density(pw);
+    vp[i] = (flags[i] & sph::kNoSlip) ? sums.no_slip_velocity(Vec<D>::Zero()) : Vec<D>::Zero();
+  }
+
+  const physics::ArtificialViscosity av{w.alpha, w.beta, config_.h};
+  const physics::LaminarViscosity lam{w.nu, config_.h};
+  const bool diffuse = w.diffusion != scene::DensityDiffusion::None && w.delta > 0.0;
+  const physics::DensityDiffusion ddt{2.0 * w.delta * config_.h * w.c0,
+                                      w.diffusion == scene::DensityDiffusion::Fourtakas, w.rho0,
+                                      w.rho0 * g.norm() / eos_.b, 1.0 / physics::TaitEos::gamma};
+  const bool laminar = w.laminar;
+
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (phase[i] != kWater) continue;
+    const Vec<D> xi = x[i];
+    const Vec<D> vi = vp[i];
+    const double rhoi = rp[i];
+    const double pi_rho2 = p[i] / (rhoi * rhoi);
+    Vec<D> acc = g;
+    double rate = 0.0;
+    grid_.for_each_neighbour(i, [&](std::size_t j) {
+      if (j == i) return;
+      const Vec<D> xij = xi - x[j];
+      const double r2 = xij.squaredNorm();
+      if (r2 >= support2) return;
+      const double f = kernel.grad_factor(std::sqrt(r2));
+      const double rhoj = rp[j];
+      const Vec<D> vij = vi - vp[j];
+      const bool wall = phase[j] == kWall;
+      const bool viscous = !wall || (flags[j] & sph::kNoSlip);
+      double scalar = physics::pressure_gradient_factor(m, pi_rho2, p[j] / (rhoj * rhoj));
+      if (viscous && !laminar) scalar -= m * av.pi(vij.dot(xij), r2, w.c0, 0.5 * (rhoi + rhoj));
+      // Continuity sees the wall's own velocity (at rest), not its no-slip dummy velocity.
+      rate += physics::continuity_rate<D>(m, wall ? vi : vij, xij) * f;
+      if (diffuse && !wall) rate += ddt.rate(rhoi, rhoj, xi[sph::kVertical] - x[j][sph::kVertical], f, m / rhoj);
+      acc += (scalar * f) * xij;
+      if (viscous && laminar) acc += lam.factor(m, f, r2, rhoi, rhoj) * vij;
+    });
+    a[i] = acc;
+    drho[i] = rate;
+  }
+}
+
+template <int D>
+std::optional<Diagnostic> Simulation<D>::step() {
+  if (initial_problem_) return initial_problem_;
+  const std::size_t n = store_.size();
+  Vec<D>* x = store_.vec(Field::Position);
+  Vec<D>* v = store_.vec(Field::Velocity);
+  Vec<D>* vp = store_.vec(Field::VelocityPred);
+  double* rho = store_.f64(Field::Density);
+  double* rp = store_.f64(Field::DensityPred);
+  const Vec<D>* a = store_.vec(Field::Acceleration);
+  const double* drho = store_.f64(Field::DensityRate);
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  const double dt = dt_;
+  const double half = 0.5 * dt;
+  const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
+
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (phase[i] != kWater) continue;
+    v[i] += half * a[i];
+    rho[i] += half * drho[i];
+    x[i] += dt * v[i];
+    vp[i] = v[i] + half * a[i];
+    rp[i] = rho[i] + half * drho[i];
+  }
+
+  evaluate_rates();
+  if (outside_ >= 0) {
+    return diagnose(static_cast<std::size_t>(outside_), "left the domain", 0.0,
+                    "it escaped through a wall or was thrown out of the domain; try a smaller CFL or check the walls");
+  }
+
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (phase[i] != kWater) continue;
+    v[i] += half * a[i];
+    rho[i] += half * drho[i];
+    for (const auto& zone : config_.damping) v[i] *= zone.factor(x[i][0], dt);
+  }
+  time_ += dt;
+  ++step_;
+
+  if (config_.sort_interval > 0 && step_ % config_.sort_interval == 0) {
+    // Storage follows the cell order of the last build, so neighbours sit close in memory.
+    std::copy(grid_.sorted().begin(), grid_.sorted().end(), order_.begin());
+    store_.permute(order_);
+  }
+  return check_and_choose_dt();
+}
+
+template <int D>
+Diagnostic Simulation<D>::diagnose(std::size_t i, std::string quantity, double value, std::string advice) const {
+  Diagnostic d;
+  d.quantity = std::move(quantity);
+  d.particle = store_.i32(Field::Id)[i];
+  d.phase = phase_name(store_.u8(Field::Phase)[i]);
+  const Vec<D>& xi = store_.vec(Field::Position)[i];
+  d.x = xi[0];
+  d.y = xi[1];
+  if constexpr (D == 3) d.z = xi[2];
+  d.value = value;
+  d.time = time_;
+  d.advice = std::move(advice);
+  return d;
+}
+
+template <int D>
+std::optional<Diagnostic> Simulation<D>::check_and_choose_dt() {
+  const std::size_t n = store_.size();
+  const Vec<D>* x = store_.vec(Field::Position);
+  const Vec<D>* v = store_.vec(Field::Velocity);
+  const Vec<D>* a = store_.vec(Field::Acceleration);
+  const double* rho = store_.f64(Field::Density);
+  double* p = store_.f64(Field::Pressure);
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
+  double v2max = 0.0, a2max = 0.0;
+  bool bad = false;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : v2max, a2max) reduction(|| : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (phase[i] != kWater) continue;
+    const double v2 = v[i].squaredNorm(), a2 = a[i].squaredNorm();
+    // NaN fails every comparison, so a non-finite state shows up as "bad".
+    if (!(v2 < config_.speed_limit * config_.speed_limit) || !(a2 < 1e300) || !std::isfinite(rho[i]) ||
+        !std::isfinite(x[i].squaredNorm())) {
+      bad = true;
+    }
+    v2max = std::max(v2max, v2);
+    a2max = std::max(a2max, a2);
+    p[i] = eos_.pressure(rho[i]);  // pressure at the step boundary, for probes and output
+  }
+  if (bad) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (phase[i] != kWater) continue;
+      if (!std::isfinite(x[i].squaredNorm())) return diagnose(i, "NaN in position", 0.0, "numerical blow-up");
+      if (!std::isfinite(v[i].squaredNorm())) return diagnose(i, "NaN in velocity", 0.0, "numerical blow-up");
+      if (!std::isfinite(rho[i])) return diagnose(i, "NaN in density", 0.0, "numerical blow-up");
+      if (!(a[i].squaredNorm() < 1e300)) return diagnose(i, "NaN in acceleration", 0.0, "numerical blow-up");
+      if (!(v[i].norm() < config_.speed_limit)) {
+        return diagnose(i, "runaway speed", v[i].norm(),
+                        "faster than 10 c0: numerical blow-up; try a smaller CFL or a larger sound speed");
+      }
+    }
+  }
+  const double h = config_.h;
+  double dt = config_.cfl * h / (config_.water.c0 + std::sqrt(v2max));
+  if (a2max > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2max)));
+  if (config_.water.laminar && config_.water.nu > 0.0) dt = std::min(dt, 0.125 * h * h / config_.water.nu);
+  dt_ = dt;
+  return std::nullopt;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace landslide::sim

@@ -1,0 +1,67 @@
+#pragma once
+// One SPH run: particles, neighbour grid, the active physics, and the time integrator.
+// Kick-drift-kick (velocity Verlet) with one evaluation of the rates per step:
+//   v^{n+½} = vⁿ + ½Δt aⁿ,  ρ^{n+½} = ρⁿ + ½Δt ρ̇ⁿ,  x^{n+1} = xⁿ + Δt v^{n+½},
+//   rates a^{n+1}, ρ̇^{n+1} at x^{n+1} with the predicted v^{n+½} + ½Δt aⁿ and ρ^{n+½} + ½Δt ρ̇ⁿ,
+//   v^{n+1} = v^{n+½} + ½Δt a^{n+1},  ρ^{n+1} = ρ^{n+½} + ½Δt ρ̇^{n+1}.
+// The state at a step boundary (x, v, ρ, a, ρ̇, t, Δt, step) is all a checkpoint needs, so a
+// resumed run repeats the continuous one bit for bit. Each particle gathers its own
+// neighbours in a fixed order, so results do not depend on the thread count either.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "physics/tait_eos.hpp"
+#include "sim/config.hpp"
+#include "sim/diagnostic.hpp"
+#include "sph/cell_grid.hpp"
+#include "sph/particle_store.hpp"
+
+namespace landslide::sim {
+
+template <int D>
+class Simulation {
+ public:
+  Simulation(Config<D> config, const InitialParticles<D>& initial);
+
+  const Config<D>& config() const { return config_; }
+  sph::ParticleStore<D>& particles() { return store_; }
+  const sph::ParticleStore<D>& particles() const { return store_; }
+  std::size_t size() const { return store_.size(); }
+  std::size_t fluid_count() const { return fluid_count_; }
+  const physics::TaitEos& eos() const { return eos_; }
+
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  std::int64_t step_count() const { return step_; }
+
+  // Advances one step; a diagnostic means the guard stopped the run (state is not advanced
+  // further and must not be written as a result).
+  std::optional<Diagnostic> step();
+
+  // For checkpoints: the scalars of the integrator state (fields live in particles()).
+  void restore(double time, double dt, std::int64_t step);
+
+ private:
+  template <typename Kernel>
+  void evaluate(const Kernel& kernel);
+  void evaluate_rates();
+  std::optional<Diagnostic> check_and_choose_dt();
+  Diagnostic diagnose(std::size_t i, std::string quantity, double value, std::string advice) const;
+
+  Config<D> config_;
+  physics::TaitEos eos_;
+  sph::ParticleStore<D> store_;
+  sph::CellGrid<D> grid_;
+  std::vector<std::int32_t> order_;
+  std::size_t fluid_count_ = 0;
+  double time_ = 0.0, dt_ = 0.0;
+  std::int64_t step_ = 0;
+  std::int64_t outside_ = -1;  // first particle outside the grid at the last build
+  std::optional<Diagnostic> initial_problem_;  // a bad initial state, reported by the first step()
+};
+
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
+}  // namespace landslide::sim

@@ -1,0 +1,104 @@
+#pragma once
+// Cell-linked neighbour grid: cells of edge ≥ the kernel support over a padded box; each
+// step a counting sort lists particle indices by cell, and interaction loops walk the 3^D
+// neighbouring cells' index ranges (no stored neighbour lists). In 2D the three cells of a
+// row are consecutive in the sorted list, so each row is one contiguous range.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "sph/vec.hpp"
+
+namespace landslide::sph {
+
+template <int D>
+class CellGrid {
+ public:
+  CellGrid(const Vec<D>& lo, const Vec<D>& hi, double cell_size, std::size_t particles) : lo_(lo), size_(cell_size) {
+    inv_size_ = 1.0 / cell_size;
+    std::size_t total = 1;
+    for (int a = 0; a < D; ++a) {
+      dims_[a] = static_cast<int>(std::ceil((hi[a] - lo[a]) * inv_size_)) + 1;
+      total *= static_cast<std::size_t>(dims_[a]);
+    }
+    start_.assign(total + 1, 0);
+    fill_.assign(total + 1, 0);
+    cell_of_.assign(particles, 0);
+    sorted_.assign(particles, 0);
+  }
+
+  std::size_t cell_count() const { return start_.size() - 1; }
+  int dim(int a) const { return dims_[a]; }
+  double cell_size() const { return size_; }
+
+  // Cell index of a position, or -1 outside the grid.
+  std::int64_t cell_index(const Vec<D>& x) const {
+    std::int64_t idx = 0, stride = 1;
+    for (int a = 0; a < D; ++a) {
+      const double c = std::floor((x[a] - lo_[a]) * inv_size_);
+      if (!(c >= 0.0 && c < dims_[a])) return -1;
+      idx += static_cast<std::int64_t>(c) * stride;
+      stride *= dims_[a];
+    }
+    return idx;
+  }
+
+  // Bins the particles; returns the index of the first particle outside the grid, or -1.
+  std::int64_t build(const Vec<D>* x, std::size_t n) {
+    std::fill(start_.begin(), start_.end(), 0);
+    std::int64_t outside = -1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t c = cell_index(x[i]);
+      if (c < 0) {
+        if (outside < 0) outside = static_cast<std::int64_t>(i);
+        cell_of_[i] = static_cast<std::int32_t>(cell_count() - 1);  // parked; the run stops anyway
+      } else {
+        cell_of_[i] = static_cast<std::int32_t>(c);
+      }
+      ++start_[static_cast<std::size_t>(cell_of_[i]) + 1];
+    }
+    for (std::size_t c = 0; c < cell_count(); ++c) start_[c + 1] += start_[c];
+    // Stable counting sort: particles keep their storage order within a cell.
+    fill_ = start_;
+    for (std::size_t i = 0; i < n; ++i) sorted_[fill_[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::int32_t>(i);
+    return outside;
+  }
+
+  const std::vector<std::int32_t>& sorted() const { return sorted_; }
+  std::int32_t cell_of(std::size_t i) const { return cell_of_[i]; }
+
+  // Calls f(j) for every particle j in the 3^D cells around particle i's cell.
+  template <typename F>
+  void for_each_neighbour(std::size_t i, F&& f) const {
+    const std::int64_t c = cell_of_[i];
+    if constexpr (D == 2) {
+      const std::int64_t cx = c % dims_[0], cy = c / dims_[0];
+      const std::int64_t x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < dims_[0] ? cx + 1 : cx;
+      for (std::int64_t y = (cy > 0 ? cy - 1 : 0); y <= cy + 1 && y < dims_[1]; ++y) {
+        const std::int32_t b = start_[static_cast<std::size_t>(y * dims_[0] + x0)];
+        const std::int32_t e = start_[static_cast<std::size_t>(y * dims_[0] + x1 + 1)];
+        for (std::int32_t k = b; k < e; ++k) f(static_cast<std::size_t>(sorted_[static_cast<std::size_t>(k)]));
+      }
+    } else {
+      const std::int64_t nx = dims_[0], ny = dims_[1];
+      const std::int64_t cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+      const std::int64_t x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < nx ? cx + 1 : cx;
+      for (std::int64_t z = (cz > 0 ? cz - 1 : 0); z <= cz + 1 && z < dims_[2]; ++z) {
+        for (std::int64_t y = (cy > 0 ? cy - 1 : 0); y <= cy + 1 && y < ny; ++y) {
+          const std::int64_t row = (z * ny + y) * nx;
+          const std::int32_t b = start_[static_cast<std::size_t>(row + x0)];
+          const std::int32_t e = start_[static_cast<std::size_t>(row + x1 + 1)];
+          for (std::int32_t k = b; k < e; ++k) f(static_cast<std::size_t>(sorted_[static_cast<std::size_t>(k)]));
+        }
+      }
+    }
+  }
+
+ private:
+  Vec<D> lo_;
+  double size_, inv_size_;
+  int dims_[D];
+  std::vector<std::int32_t> start_, fill_, cell_of_, sorted_;
+};
+
+}  // namespace landslide::sph

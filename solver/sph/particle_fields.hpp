@@ -1,0 +1,63 @@
+#pragma once
+// The particle field table: every per-particle array is declared once here (name, scalar
+// type, components, written to snapshots?, checkpointed?), and that one table drives
+// allocation, reordering by cell, snapshot output and checkpoints (after GPUSPH's
+// define_buffers.h). Components of vector fields are interleaved per particle.
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace landslide::sph {
+
+enum class ScalarType : std::uint8_t { F64, I32, U8 };
+
+enum class Field : std::uint8_t {
+  Position,      // x, m
+  Velocity,      // v, m/s (at step boundaries; v^{n+1/2} inside a step)
+  Density,       // ρ, kg/m^3
+  Pressure,      // p, Pa (from the EOS for water; extrapolated for walls)
+  Acceleration,  // dv/dt at the last evaluation, m/s^2
+  DensityRate,   // dρ/dt at the last evaluation, kg/m^3/s
+  VelocityPred,  // predicted v^{n+1} used by the evaluation
+  DensityPred,   // predicted ρ^{n+1} used by the evaluation
+  Phase,         // scene::Phase
+  Id,            // stable particle id (initial index), survives reordering
+  Flags,         // per-particle bits, e.g. kNoSlip on wall particles
+  Count
+};
+
+inline constexpr std::size_t kFieldCount = static_cast<std::size_t>(Field::Count);
+
+struct FieldSpec {
+  Field field;
+  std::string_view name;
+  ScalarType type;
+  int components;  // 0 = D (a vector field), else the count
+  bool output;     // written to snapshots
+  bool checkpoint; // part of the integrator state
+};
+
+// Flags bits.
+inline constexpr std::uint8_t kNoSlip = 1;
+
+inline constexpr std::array<FieldSpec, kFieldCount> kFieldTable{{
+    {Field::Position, "position", ScalarType::F64, 0, true, true},
+    {Field::Velocity, "velocity", ScalarType::F64, 0, true, true},
+    {Field::Density, "density", ScalarType::F64, 1, true, true},
+    {Field::Pressure, "pressure", ScalarType::F64, 1, true, true},
+    {Field::Acceleration, "acceleration", ScalarType::F64, 0, false, true},
+    {Field::DensityRate, "density_rate", ScalarType::F64, 1, false, true},
+    {Field::VelocityPred, "velocity_pred", ScalarType::F64, 0, false, false},
+    {Field::DensityPred, "density_pred", ScalarType::F64, 1, false, false},
+    {Field::Phase, "phase", ScalarType::U8, 1, true, true},
+    {Field::Id, "id", ScalarType::I32, 1, true, true},
+    {Field::Flags, "flags", ScalarType::U8, 1, false, true},
+}};
+
+constexpr const FieldSpec& spec(Field f) { return kFieldTable[static_cast<std::size_t>(f)]; }
+
+constexpr std::size_t scalar_bytes(ScalarType t) {
+  return t == ScalarType::F64 ? 8 : (t == ScalarType::I32 ? 4 : 1);
+}
+
+}  // namespace landslide::sph

@@ -1,0 +1,23 @@
+#pragma once
+// Small fixed-size vectors for D = 2 or 3. DontAlign because they are mapped onto the
+// interleaved components of particle fields, whose storage is only 8-byte aligned.
+#include <Eigen/Core>
+
+namespace landslide::sph {
+
+template <int D>
+using Vec = Eigen::Matrix<double, D, 1, Eigen::DontAlign>;
+
+template <int D>
+Vec<D> gravity_vector(double gx, double gy, double gz) {
+  Vec<D> g;
+  g[0] = gx;
+  g[1] = gy;
+  if constexpr (D == 3) g[2] = gz;
+  return g;
+}
+
+// The vertical axis: y in 2D and 3D (z is the cross-channel axis of 3D scenes).
+inline constexpr int kVertical = 1;
+
+}  // namespace landslide::sph
