@@ -14,7 +14,9 @@ option(LANDSLIDE_WERROR "Treat warnings as errors" OFF)
 # Warnings for our own targets only (generated protobuf code is compiled without them).
 add_library(landslide_warnings INTERFACE)
 target_compile_options(landslide_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-                       $<$<BOOL:${LANDSLIDE_WERROR}>:-Werror>)
+                       $<$<BOOL:${LANDSLIDE_WERROR}>:-Werror>
+                       # GCC 12 at -O3 reports impossible overlaps inside std::string (GCC bug 105329).
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(Protobuf REQUIRED)

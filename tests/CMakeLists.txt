@@ -6,10 +6,21 @@ add_executable(landslide_unit_tests
   unit/particle_layout_test.cpp
   unit/scene_file_test.cpp
   unit/validation_test.cpp
+  unit/water_physics_test.cpp
 )
 target_link_libraries(landslide_unit_tests PRIVATE landslide_scenefile GTest::gtest_main landslide_warnings)
 target_compile_definitions(landslide_unit_tests PRIVATE LANDSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(landslide_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Solver behaviour and physics validation (coarse): minutes, not tens of minutes.
+add_executable(landslide_solver_tests
+  validation/solver_behaviour_test.cpp
+  validation/water_validation_test.cpp
+)
+target_include_directories(landslide_solver_tests PRIVATE validation)
+target_link_libraries(landslide_solver_tests PRIVATE landslide_scenefile GTest::gtest_main landslide_warnings)
+target_compile_definitions(landslide_solver_tests PRIVATE LANDSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(landslide_solver_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS solver TIMEOUT 900)
 
 # The command-line contract of landslide-solve --validate: exit 0 and 2, field paths printed.
 file(GLOB bundled_scenes ${PROJECT_SOURCE_DIR}/scenes/*.yaml)

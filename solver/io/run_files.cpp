@@ -218,6 +218,7 @@ void RunFiles<D>::write_result(const sim::Simulation<D>& sim, const probes::Prob
     set_attr(f, "simulated_time", sim.time());
     set_attr(f, "particles", static_cast<std::int64_t>(sim.size()));
     set_attr(f, "water_particles", static_cast<std::int64_t>(sim.fluid_count()));
+    set_attr(f, "lost_particles", static_cast<std::int64_t>(sim.lost_count()));
     set_attr(f, "particle_steps_per_second", outcome.particle_steps_per_second);
     set_attr(f, "physics", join(meta_.physics));
     set_attr(f, "kernel", meta_.kernel);

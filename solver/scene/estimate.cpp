@@ -108,6 +108,7 @@ Estimate estimate_cost(Checker& c, const Scene& s, const Limits& limits, const M
       case Phase::Soil: ++e.soil_particles; break;
       case Phase::Rigid: ++e.rigid_particles; break;
       case Phase::Wall: ++e.wall_particles; break;
+      case Phase::Lost: break;
     }
     return ++seen <= limits.max_particles;
   });

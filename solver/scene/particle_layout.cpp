@@ -226,6 +226,7 @@ LayoutCounts count_layout(const Scene& scene, double dx, std::int64_t cap) {
       case Phase::Soil: ++c.soil; break;
       case Phase::Rigid: ++c.rigid; break;
       case Phase::Wall: ++c.wall; break;
+      case Phase::Lost: break;
     }
     return c.total() <= cap;
   });

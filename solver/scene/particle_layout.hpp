@@ -14,7 +14,9 @@
 
 namespace landslide::scene {
 
-enum class Phase : std::uint8_t { Water = 0, Soil = 1, Rigid = 2, Wall = 3 };
+// Lost marks a particle taken out of the run after it left the domain through its open top
+// (a splash over a tank wall): it no longer interacts, moves or counts in probes.
+enum class Phase : std::uint8_t { Water = 0, Soil = 1, Rigid = 2, Wall = 3, Lost = 4 };
 
 struct LayoutPoint {
   Phase phase;

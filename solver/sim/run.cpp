@@ -5,11 +5,11 @@
 namespace landslide::sim {
 namespace {
 
-// Index of the next periodic event after a (re)start at time t: events fire at k·interval,
-// the first at t = 0, so a run resumed at t has already fired floor(t/interval) + 1 of them.
-int next_index(double t, double interval) {
+// Periodic events fire at k·interval, the first at t = 0: by time t (having fired at t)
+// floor(t/interval) + 1 of them are done, and that count is the next one's index.
+int fired_by(double t, double interval) {
   if (!(interval > 0.0)) return -1;
-  return t <= 0.0 ? 0 : static_cast<int>(std::floor(t / interval + 1e-9)) + 1;
+  return static_cast<int>(std::floor(t / interval + 1e-9)) + 1;
 }
 
 }  // namespace
@@ -23,8 +23,10 @@ RunOutcome run(Simulation<D>& sim, probes::ProbeSet<D>& probes, Output<D>* outpu
   auto last_progress = start;
   const std::int64_t first_step = sim.step_count();
   const double first_time = sim.time();
-  int snapshot = next_index(sim.time(), c.output_interval);
-  int checkpoint = sim.time() > 0.0 ? next_index(sim.time(), c.checkpoint_interval) : 1;
+  // A fresh run starts with snapshot 0 due; a resumed one has written everything up to now.
+  const bool fresh = sim.step_count() == 0;
+  int snapshot = fresh ? (c.output_interval > 0.0 ? 0 : -1) : fired_by(sim.time(), c.output_interval);
+  int checkpoint = fresh ? 1 : fired_by(sim.time(), c.checkpoint_interval);
   RunOutcome out;
 
   auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
@@ -45,11 +47,11 @@ RunOutcome run(Simulation<D>& sim, probes::ProbeSet<D>& probes, Output<D>* outpu
   auto periodic_output = [&] {
     if (output && snapshot >= 0 && sim.time() + 1e-12 >= snapshot * c.output_interval) {
       output->snapshot(sim, snapshot);
-      snapshot = next_index(sim.time(), c.output_interval);
+      snapshot = fired_by(sim.time(), c.output_interval);
     }
     if (output && c.checkpoint_interval > 0.0 && sim.time() + 1e-12 >= checkpoint * c.checkpoint_interval) {
       output->checkpoint(sim, probes);
-      checkpoint = next_index(sim.time(), c.checkpoint_interval);
+      checkpoint = fired_by(sim.time(), c.checkpoint_interval);
     }
   };
 

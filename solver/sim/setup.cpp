@@ -16,7 +16,7 @@ std::vector<std::string> PhysicsPlan::describe() const {
   std::vector<std::string> terms;
   if (water) {
     terms.insert(terms.end(), {"water: continuity + density diffusion", "water: Tait EOS",
-                               "water: pressure gradient + viscosity", "water-wall: Adami dummy particles"});
+                               "water: pressure gradient + viscosity", "water-wall: Adami dummy particles + short-range repulsion"});
   }
   if (soil) terms.emplace_back("soil: Drucker-Prager");
   if (damping) terms.emplace_back("water: damping zones");

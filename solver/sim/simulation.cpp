@@ -12,6 +12,7 @@
 #include "physics/density_diffusion.hpp"
 #include "physics/laminar_viscosity.hpp"
 #include "physics/pressure_gradient.hpp"
+#include "physics/wall_repulsion.hpp"
 #include "physics/wendland_c2.hpp"
 #include "scene/particle_layout.hpp"
 
@@ -31,6 +32,7 @@ const char* phase_name(std::uint8_t p) {
     case scene::Phase::Soil: return "soil";
     case scene::Phase::Rigid: return "rigid";
     case scene::Phase::Wall: return "wall";
+    case scene::Phase::Lost: return "lost";
   }
   return "?";
 }
@@ -79,9 +81,13 @@ Simulation<D>::Simulation(Config<D> config, const InitialParticles<D>& init)
   std::copy(rho, rho + init.size(), store_.f64(Field::DensityPred));
   evaluate_rates();
   initial_problem_ = check_and_choose_dt();
-  if (!initial_problem_ && outside_ >= 0) {
-    initial_problem_ = diagnose(static_cast<std::size_t>(outside_), "outside the domain at t = 0", 0.0,
-                                "the initial layout does not fit the neighbour grid");
+  if (!initial_problem_ && outside_ > 0) {
+    for (std::size_t i = 0; i < store_.size(); ++i) {
+      if (grid_.parked(i)) {
+        initial_problem_ = diagnose(i, "outside the domain at t = 0", 0.0, "the initial layout does not fit the grid");
+        break;
+      }
+    }
   }
 }
 
@@ -154,6 +160,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
                                       w.diffusion == scene::DensityDiffusion::Fourtakas, w.rho0,
                                       w.rho0 * g.norm() / eos_.b, 1.0 / physics::TaitEos::gamma};
   const bool laminar = w.laminar;
+  const physics::WallRepulsion repulsion{0.01 * w.c0 * w.c0, config_.dx};
 
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
@@ -181,6 +188,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       if (diffuse && !wall) rate += ddt.rate(rhoi, rhoj, xi[sph::kVertical] - x[j][sph::kVertical], f, m / rhoj);
       acc += (scalar * f) * xij;
       if (viscous && laminar) acc += lam.factor(m, f, r2, rhoi, rhoj) * vij;
+      if (wall) acc += repulsion.factor(std::sqrt(r2)) * xij;
     });
     a[i] = acc;
     drho[i] = rate;
@@ -214,9 +222,8 @@ std::optional<Diagnostic> Simulation<D>::step() {
   }
 
   evaluate_rates();
-  if (outside_ >= 0) {
-    return diagnose(static_cast<std::size_t>(outside_), "left the domain", 0.0,
-                    "it escaped through a wall or was thrown out of the domain; try a smaller CFL or check the walls");
+  if (outside_ > 0) {
+    if (auto d = handle_outside()) return d;
   }
 
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -235,6 +242,31 @@ std::optional<Diagnostic> Simulation<D>::step() {
     store_.permute(order_);
   }
   return check_and_choose_dt();
+}
+
+// Water above the domain's top left through the open air (a splash over a wall) and is
+// taken out of the run; anywhere else it can only have gone through a wall: a failure.
+template <int D>
+std::optional<Diagnostic> Simulation<D>::handle_outside() {
+  Vec<D>* x = store_.vec(Field::Position);
+  Vec<D>* v = store_.vec(Field::Velocity);
+  std::uint8_t* phase = store_.u8(Field::Phase);
+  for (std::size_t i = 0; i < store_.size(); ++i) {
+    if (!grid_.parked(i) || phase[i] != kWater) continue;
+    if (!std::isfinite(x[i].squaredNorm())) {
+      return diagnose(i, std::isfinite(v[i].squaredNorm()) ? "NaN in position" : "NaN in velocity", 0.0,
+                      "numerical blow-up");
+    }
+    if (x[i][sph::kVertical] > config_.domain_hi[sph::kVertical]) {
+      phase[i] = static_cast<std::uint8_t>(scene::Phase::Lost);
+      v[i] = Vec<D>::Zero();
+      ++lost_;
+    } else {
+      return diagnose(i, "particle escaped through a wall", 0.0,
+                      "a wall too thin for the flow, or a blow-up; try a smaller CFL or check the walls");
+    }
+  }
+  return std::nullopt;
 }
 
 template <int D>

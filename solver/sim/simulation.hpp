@@ -34,6 +34,7 @@ class Simulation {
   double time() const { return time_; }
   double dt() const { return dt_; }
   std::int64_t step_count() const { return step_; }
+  std::int64_t lost_count() const { return lost_; }
 
   // Advances one step; a diagnostic means the guard stopped the run (state is not advanced
   // further and must not be written as a result).
@@ -48,6 +49,7 @@ class Simulation {
   void evaluate_rates();
   std::optional<Diagnostic> check_and_choose_dt();
   Diagnostic diagnose(std::size_t i, std::string quantity, double value, std::string advice) const;
+  std::optional<Diagnostic> handle_outside();
 
   Config<D> config_;
   physics::TaitEos eos_;
@@ -57,7 +59,8 @@ class Simulation {
   std::size_t fluid_count_ = 0;
   double time_ = 0.0, dt_ = 0.0;
   std::int64_t step_ = 0;
-  std::int64_t outside_ = -1;  // first particle outside the grid at the last build
+  std::int64_t outside_ = 0;  // particles outside the grid at the last build
+  std::int64_t lost_ = 0;     // water taken out of the run after leaving through the open top
   std::optional<Diagnostic> initial_problem_;  // a bad initial state, reported by the first step()
 };
 

@@ -21,13 +21,16 @@ class CellGrid {
       dims_[a] = static_cast<int>(std::ceil((hi[a] - lo[a]) * inv_size_)) + 1;
       total *= static_cast<std::size_t>(dims_[a]);
     }
-    start_.assign(total + 1, 0);
-    fill_.assign(total + 1, 0);
+    // One extra bucket past the last cell parks particles outside the grid; neighbour
+    // loops never visit it.
+    start_.assign(total + 2, 0);
+    fill_.assign(total + 2, 0);
     cell_of_.assign(particles, 0);
     sorted_.assign(particles, 0);
   }
 
-  std::size_t cell_count() const { return start_.size() - 1; }
+  std::size_t cell_count() const { return start_.size() - 2; }
+  bool parked(std::size_t i) const { return static_cast<std::size_t>(cell_of_[i]) == cell_count(); }
   int dim(int a) const { return dims_[a]; }
   double cell_size() const { return size_; }
 
@@ -43,21 +46,21 @@ class CellGrid {
     return idx;
   }
 
-  // Bins the particles; returns the index of the first particle outside the grid, or -1.
+  // Bins the particles; returns how many are outside the grid (they are parked).
   std::int64_t build(const Vec<D>* x, std::size_t n) {
     std::fill(start_.begin(), start_.end(), 0);
-    std::int64_t outside = -1;
+    std::int64_t outside = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const std::int64_t c = cell_index(x[i]);
       if (c < 0) {
-        if (outside < 0) outside = static_cast<std::int64_t>(i);
-        cell_of_[i] = static_cast<std::int32_t>(cell_count() - 1);  // parked; the run stops anyway
+        ++outside;
+        cell_of_[i] = static_cast<std::int32_t>(cell_count());
       } else {
         cell_of_[i] = static_cast<std::int32_t>(c);
       }
       ++start_[static_cast<std::size_t>(cell_of_[i]) + 1];
     }
-    for (std::size_t c = 0; c < cell_count(); ++c) start_[c + 1] += start_[c];
+    for (std::size_t c = 0; c <= cell_count(); ++c) start_[c + 1] += start_[c];
     // Stable counting sort: particles keep their storage order within a cell.
     fill_ = start_;
     for (std::size_t i = 0; i < n; ++i) sorted_[fill_[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::int32_t>(i);

@@ -1,0 +1,196 @@
+#!/usr/bin/python3
+"""Water-solver benchmarks (issue 3): speed vs error, throughput, scaling, memory.
+
+Every figure is measured by running landslide-solve on a bundled scene with --set
+overrides; particle-steps count every particle the step updates, walls included.
+"""
+import argparse
+import datetime
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESULTS = os.path.join(ROOT, "bench", "results")
+A = 0.05715  # Martin & Moyce column width
+
+
+def run(solver, scene, overrides, threads, workdir, tag):
+    out = os.path.join(workdir, tag + ".h5")
+    summary = os.path.join(workdir, tag + ".json")
+    cmd = ["/usr/bin/time", "-f", "%M", solver, os.path.join(ROOT, scene), "--out", out, "--threads", str(threads),
+           "-q", "--summary-json", summary]
+    for o in overrides:
+        cmd += ["--set", o]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit("benchmark run failed: " + " ".join(cmd) + "\n" + p.stdout + p.stderr)
+    with open(summary) as f:
+        s = json.load(f)
+    s["max_rss_kb"] = int(p.stderr.strip().splitlines()[-1])
+    s["result_file"] = out
+    return s
+
+
+def front_error(result_file):
+    ref = np.loadtxt(os.path.join(ROOT, "tests", "data", "martin_moyce_1952_surge_front.csv"), delimiter=",",
+                     comments="#", skiprows=3)
+    with h5py.File(result_file, "r") as f:
+        t = f["probes/front/t"][:]
+        x = f["probes/front/value"][:]
+    z = np.interp(ref[:, 0], t * np.sqrt(2 * 9.81 / A), x / A)
+    err = np.abs(z - ref[:, 1]) / ref[:, 1]
+    return float(err.mean()), float(err.max())
+
+
+def load_previous(name):
+    path = os.path.join(RESULTS, name)
+    if os.path.exists(path):
+        with open(path) as f:
+            return json.load(f)
+    return None
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--solver", required=True)
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    os.makedirs(RESULTS, exist_ok=True)
+    previous = load_previous("water_bench.json")
+    work = tempfile.mkdtemp(prefix="landslide_bench_")
+    report = {"date": datetime.datetime.utcnow().strftime("%Y-%m-%dT%H:%M:%SZ"), "machine": platform.node(),
+              "cpus": os.cpu_count(), "quick": args.quick}
+
+    # (a) Speed vs error: V2 at three resolutions, 2 threads.
+    spacings = [0.004, 0.002] if args.quick else [0.004, 0.002, 0.001]
+    rows = []
+    for dx in spacings:
+        s = run(args.solver, "scenes/dam_break_martin_moyce.yaml", [f"resolution.dx={dx}", "run.output_interval=0"], 2,
+                work, f"v2_{dx}")
+        mean, worst = front_error(s["result_file"])
+        rows.append({"dx": dx, "two_a_over_dx": round(2 * A / dx, 1), "particles": s["particles"]["total"],
+                     "steps": s["steps"], "wall_seconds": s["wall_seconds"],
+                     "particle_steps_per_second": s["particle_steps_per_second"],
+                     "wall_seconds_per_simulated_second": s["wall_seconds_per_simulated_second"],
+                     "front_error_mean": mean, "front_error_max": worst})
+        print(f"V2 dx={dx}: {s['particles']['total']} particles, {s['wall_seconds']:.1f} s, "
+              f"{s['particle_steps_per_second'] / 1e6:.2f} M p-steps/s, error mean {100 * mean:.1f} % max {100 * worst:.1f} %")
+    report["speed_vs_error"] = rows
+
+    # (b) Throughput on the reference case, 2 and 1 threads.
+    ref_over = ["run.end_time=0.3"] if args.quick else []
+    through = {}
+    for threads in (2, 1):
+        s = run(args.solver, "bench/scenes/dam_break_reference.yaml", ref_over, threads, work, f"ref_{threads}")
+        through[str(threads)] = {"particles": s["particles"]["total"], "steps": s["steps"],
+                                 "simulated_time": s["simulated_time"], "wall_seconds": s["wall_seconds"],
+                                 "particle_steps_per_second": s["particle_steps_per_second"],
+                                 "wall_seconds_per_simulated_second": s["wall_seconds_per_simulated_second"],
+                                 "max_rss_kb": s["max_rss_kb"]}
+        print(f"reference case, {threads} thread(s): {s['particle_steps_per_second'] / 1e6:.2f} M particle-steps/s, "
+              f"{s['wall_seconds']:.1f} s wall for {s['simulated_time']:.2f} s simulated")
+        if args.quick:
+            break
+    report["throughput"] = through
+
+    # (c) Cost vs particle count and (d) memory: the reference case at 4 spacings, short runs.
+    sizes = []
+    for dx in ([0.04, 0.02] if args.quick else [0.04, 0.02, 0.014, 0.01]):
+        s = run(args.solver, "bench/scenes/dam_break_reference.yaml", [f"resolution.dx={dx}", "run.end_time=0.1"], 2,
+                work, f"size_{dx}")
+        sizes.append({"dx": dx, "particles": s["particles"]["total"], "water": s["particles"]["water"],
+                      "particle_steps_per_second": s["particle_steps_per_second"], "max_rss_kb": s["max_rss_kb"]})
+    if len(sizes) >= 2:
+        n = np.array([r["particles"] for r in sizes], float)
+        rss = np.array([r["max_rss_kb"] * 1024.0 for r in sizes])
+        slope, intercept = np.polyfit(n, rss, 1)
+        report["memory"] = {"bytes_per_particle_measured": float(slope), "baseline_bytes": float(intercept)}
+    report["sizes"] = sizes
+
+    with open(os.path.join(RESULTS, "water_bench.json"), "w") as f:
+        json.dump(report, f, indent=2)
+    write_markdown(report, previous)
+    plot(report)
+    print("results in bench/results/")
+
+
+def fmt(v, scale=1.0, digits=2):
+    return "—" if v is None else f"{v / scale:.{digits}f}"
+
+
+def write_markdown(r, prev):
+    def prev_row(key, idx, field):
+        try:
+            return prev[key][idx][field]
+        except (TypeError, KeyError, IndexError):
+            return None
+
+    lines = [f"# Water solver benchmarks ({r['date']}, {r['cpus']} CPUs{', quick' if r['quick'] else ''})", "",
+             "Produced by `bash bench/run.sh`. Particle-steps count every particle a step updates, walls included.",
+             "Previous figures (from the committed JSON before this run) in brackets.", "",
+             "## Speed vs error: V2 Martin & Moyce surge front", "",
+             "| dx (m) | 2a/dx | particles | steps | wall (s) | M particle-steps/s | wall s per sim s | front error mean | max |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for i, row in enumerate(r["speed_vs_error"]):
+        lines.append(f"| {row['dx']} | {row['two_a_over_dx']} | {row['particles']} | {row['steps']} | "
+                     f"{row['wall_seconds']:.1f} | {row['particle_steps_per_second'] / 1e6:.2f} "
+                     f"[{fmt(prev_row('speed_vs_error', i, 'particle_steps_per_second'), 1e6)}] | "
+                     f"{row['wall_seconds_per_simulated_second']:.1f} | {100 * row['front_error_mean']:.1f} % "
+                     f"[{fmt(prev_row('speed_vs_error', i, 'front_error_mean'), 0.01, 1)} %] | "
+                     f"{100 * row['front_error_max']:.1f} % |")
+    lines += ["", "## Throughput: reference dam break (1 m x 2 m column, 4 m tank, dx = 0.01 m, t = 1.5 s)", "",
+              "| threads | particles | steps | wall (s) | M particle-steps/s | wall s per sim s | max RSS (MiB) |",
+              "|---|---|---|---|---|---|---|"]
+    for threads, t in r["throughput"].items():
+        p = None
+        try:
+            p = prev["throughput"][threads]["particle_steps_per_second"]
+        except (TypeError, KeyError):
+            pass
+        lines.append(f"| {threads} | {t['particles']} | {t['steps']} | {t['wall_seconds']:.1f} | "
+                     f"{t['particle_steps_per_second'] / 1e6:.2f} [{fmt(p, 1e6)}] | "
+                     f"{t['wall_seconds_per_simulated_second']:.1f} | {t['max_rss_kb'] / 1024:.1f} |")
+    if "1" in r["throughput"] and "2" in r["throughput"]:
+        sp = r["throughput"]["2"]["particle_steps_per_second"] / r["throughput"]["1"]["particle_steps_per_second"]
+        lines += ["", f"Scaling 1 -> 2 threads: {sp:.2f}x."]
+    lines += ["", "## Cost vs particle count (reference case, t = 0.1 s, 2 threads)", "",
+              "| dx (m) | particles | M particle-steps/s | max RSS (MiB) |", "|---|---|---|---|"]
+    for s in r["sizes"]:
+        lines.append(f"| {s['dx']} | {s['particles']} | {s['particle_steps_per_second'] / 1e6:.2f} | "
+                     f"{s['max_rss_kb'] / 1024:.1f} |")
+    if "memory" in r:
+        lines += ["", f"Memory: {r['memory']['bytes_per_particle_measured']:.0f} bytes per particle "
+                      "(slope of peak RSS against particle count)."]
+    with open(os.path.join(RESULTS, "water_bench.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def plot(r):
+    rows = r["speed_vs_error"]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot([x["wall_seconds"] for x in rows], [100 * x["front_error_mean"] for x in rows], "o-", label="mean")
+    ax.plot([x["wall_seconds"] for x in rows], [100 * x["front_error_max"] for x in rows], "s--", label="max")
+    for x in rows:
+        ax.annotate(f"2a/dx={x['two_a_over_dx']}", (x["wall_seconds"], 100 * x["front_error_mean"]), fontsize=8)
+    ax.set_xscale("log")
+    ax.set_xlabel("wall time (s), 2 threads")
+    ax.set_ylabel("surge-front error vs Martin & Moyce (%)")
+    ax.set_title("V2 dam break: error vs cost")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(RESULTS, "speed_vs_error.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    main()

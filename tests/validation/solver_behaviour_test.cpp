@@ -1,0 +1,233 @@
+// Properties of the solver as a program: resumed runs equal continuous ones bit for bit,
+// results do not depend on the thread count, the guard stops blow-ups with a diagnostic,
+// the files are laid out as documented, and the 3D build runs.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "io/hdf5.hpp"
+#include "io/run_files.hpp"
+#include "scene/particle_layout.hpp"
+#include "scene_run.hpp"
+
+namespace landslide::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using sph::Field;
+
+const std::vector<std::string> kCoarseDamBreak = {"resolution.dx=0.004", "run.end_time=0.06",
+                                                  "run.output_interval=0"};
+
+void expect_identical_state(const sim::Simulation<2>& a, const sim::Simulation<2>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.step_count(), b.step_count());
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.dt(), b.dt());
+  for (const auto& spec : sph::kFieldTable) {
+    if (!spec.checkpoint) continue;
+    const std::size_t bytes = a.size() * sph::ParticleStore<2>::bytes_per_particle(spec);
+    EXPECT_EQ(std::memcmp(a.particles().raw(spec.field), b.particles().raw(spec.field), bytes), 0) << spec.name;
+  }
+}
+
+class StopAfter final : public sim::Observer<2> {
+ public:
+  StopAfter(const sim::Simulation<2>& s, double t) : sim_(s), t_(t) {}
+  bool should_stop() override { return sim_.time() >= t_; }
+
+ private:
+  const sim::Simulation<2>& sim_;
+  double t_;
+};
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("landslide_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+io::RunMetadata metadata() {
+  io::RunMetadata m;
+  m.scenario_json = "{\"name\":\"test\"}";
+  m.scenario_name = "test";
+  m.solver_version = "test";
+  return m;
+}
+
+TEST(Checkpoint, ResumedRunEqualsContinuousRunBitForBit) {
+  const fs::path dir = temp_dir("checkpoint");
+  const auto continuous = run_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
+  ASSERT_EQ(continuous.outcome.status, sim::RunStatus::Completed);
+
+  // Interrupted at t = 0.03: the stop writes a checkpoint.
+  auto first = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
+  io::RunFiles<2> files((dir / "r.h5").string(), metadata());
+  StopAfter stop(*first.sim, 0.03);
+  const auto stopped = sim::run(*first.sim, *first.probes, &files, stop);
+  ASSERT_EQ(stopped.status, sim::RunStatus::Stopped);
+  ASSERT_TRUE(fs::exists(files.checkpoint_path()));
+
+  auto resumed = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
+  io::restore_checkpoint(files.checkpoint_path(), metadata().scenario_json, *resumed.sim, *resumed.probes);
+  EXPECT_EQ(resumed.sim->step_count(), first.sim->step_count());
+  sim::Observer<2> quiet;
+  ASSERT_EQ(sim::run(*resumed.sim, *resumed.probes, &files, quiet).status, sim::RunStatus::Completed);
+
+  expect_identical_state(*continuous.sim, *resumed.sim);
+  const auto& a = continuous.series("front");
+  const auto& b = resumed.series("front");
+  EXPECT_EQ(a.t, b.t);
+  EXPECT_EQ(a.values, b.values);
+  fs::remove_all(dir);
+}
+
+TEST(Checkpoint, RefusesAnotherScenario) {
+  const fs::path dir = temp_dir("checkpoint_other");
+  auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
+  io::RunFiles<2> files((dir / "r.h5").string(), metadata());
+  files.checkpoint(*r.sim, *r.probes);
+  EXPECT_THROW(io::restore_checkpoint(files.checkpoint_path(), "{\"name\":\"other\"}", *r.sim, *r.probes),
+               std::runtime_error);
+  fs::remove_all(dir);
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
+  const std::vector<std::string> short_run = {"resolution.dx=0.004", "run.end_time=0.02", "run.output_interval=0"};
+  const auto one = run_scene("scenes/dam_break_martin_moyce.yaml", short_run, 1);
+  const auto two = run_scene("scenes/dam_break_martin_moyce.yaml", short_run, 2);
+  expect_identical_state(*one.sim, *two.sim);
+}
+
+// The guard, fed each kind of bad state once: it must stop with the quantity, the particle,
+// where and when, never carry on with garbage.
+std::size_t first_water(const sim::Simulation<2>& s) {
+  const auto* phase = s.particles().u8(Field::Phase);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (phase[i] == static_cast<std::uint8_t>(scene::Phase::Water)) return i;
+  }
+  return 0;
+}
+
+TEST(Guard, NaNVelocityIsNamed) {
+  auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
+  ASSERT_FALSE(r.sim->step());
+  const std::size_t i = first_water(*r.sim);
+  const int id = r.sim->particles().i32(Field::Id)[i];
+  r.sim->particles().vec(Field::Velocity)[i][0] = std::nan("");
+  const auto d = r.sim->step();
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->quantity.rfind("NaN", 0), 0u) << d->message();
+  EXPECT_EQ(d->particle, id);
+  EXPECT_EQ(d->phase, "water");
+  EXPECT_NE(d->message().find("t = "), std::string::npos);
+}
+
+TEST(Guard, RunawaySpeedIsNamed) {
+  auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
+  const std::size_t i = first_water(*r.sim);
+  r.sim->particles().vec(Field::Velocity)[i][1] = 11.0 * r.config.water.c0;
+  const auto d = r.sim->step();
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->quantity, "runaway speed");
+  EXPECT_GT(d->value, 10.0 * r.config.water.c0);
+}
+
+TEST(Guard, EscapeThroughTheFloorStopsTheRun) {
+  auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
+  const std::size_t i = first_water(*r.sim);
+  r.sim->particles().vec(Field::Position)[i][1] = -0.5;  // far below the floor
+  const auto d = r.sim->step();
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->quantity, "particle escaped through a wall");
+  EXPECT_NEAR(d->y, -0.5, 0.01);
+}
+
+TEST(Guard, SplashOverTheTopIsRemovedNotFatal) {
+  auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
+  const std::size_t i = first_water(*r.sim);
+  r.sim->particles().vec(Field::Position)[i][1] = r.config.domain_hi[1] + 0.5;
+  EXPECT_FALSE(r.sim->step());
+  EXPECT_EQ(r.sim->lost_count(), 1);
+  sim::Observer<2> quiet;
+  EXPECT_EQ(sim::run(*r.sim, *r.probes, static_cast<sim::Output<2>*>(nullptr), quiet).status,
+            sim::RunStatus::Completed);
+}
+
+TEST(ResultFiles, LayoutReadableAsDocumented) {
+  const fs::path dir = temp_dir("files");
+  auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml",
+                         {"resolution.dx=0.004", "run.end_time=0.02", "run.output_interval=0.01"}, 2);
+  io::RunFiles<2> files((dir / "r.h5").string(), metadata());
+  sim::Observer<2> quiet;
+  const auto outcome = sim::run(*r.sim, *r.probes, &files, quiet);
+  files.write_result(*r.sim, *r.probes, outcome, 0.001);
+
+  auto f = io::open_file_read(files.result_path());
+  EXPECT_EQ(io::get_attr_str(f.get(), "format_version"), "landslide-result/1");
+  EXPECT_EQ(io::get_attr_str(f.get(), "scenario"), metadata().scenario_json);
+  EXPECT_TRUE(io::exists(f.get(), "probes/front/t"));
+  EXPECT_TRUE(io::exists(f.get(), "probes/front/value"));
+  EXPECT_EQ(io::dataset_rows(f.get(), "probes/energy/value"), io::dataset_rows(f.get(), "probes/energy/t"));
+  // Snapshots at t = 0, 0.01, 0.02, reachable through the result file's external links.
+  for (const char* k : {"snapshots/0/position", "snapshots/1/pressure", "snapshots/2/velocity"}) {
+    EXPECT_TRUE(io::exists(f.get(), k)) << k;
+  }
+  EXPECT_EQ(io::dataset_rows(f.get(), "snapshots/0/position"), r.sim->size());
+  EXPECT_TRUE(fs::exists(dir / "r.xdmf"));
+  EXPECT_FALSE(fs::exists(dir / "r.h5.tmp"));
+  fs::remove_all(dir);
+}
+
+TEST(ThreeD, SmallDamBreakRunsStably) {
+  // A 3D build of the same solver: water 0.1 x 0.2 x 0.1 m in a box tank, dx = 0.02 m.
+  sim::Config<3> c;
+  c.plan.water = true;
+  c.dx = 0.02;
+  c.h = 1.3 * c.dx;
+  c.gravity = sph::Vec<3>(0, -9.81, 0);
+  c.domain_lo = sph::Vec<3>(0, 0, 0);
+  c.domain_hi = sph::Vec<3>(0.4, 0.3, 0.1);
+  c.grid_lo = c.domain_lo - sph::Vec<3>::Constant(0.2);
+  c.grid_hi = c.domain_hi + sph::Vec<3>::Constant(0.2);
+  c.water.rho0 = 1000;
+  c.water.c0 = 20 * std::sqrt(9.81 * 0.2);
+  c.water.mass = 1000 * std::pow(c.dx, 3);
+  c.water.alpha = 0.02;
+  c.end_time = 0.1;
+  c.threads = 2;
+  c.speed_limit = 10 * c.water.c0;
+  c.probes.push_back({"front", scene::ProbeKind::SurgeFront, {}, {0, 0, 0}, {0.4, 0.05, 0.1}, 0.01});
+  sim::InitialParticles<3> ip;
+  const int layers = 4;
+  for (int i = -layers; i < 20 + layers; ++i) {
+    for (int j = -layers; j < 15; ++j) {
+      for (int k = -layers; k < 5 + layers; ++k) {
+        const sph::Vec<3> x((i + 0.5) * c.dx, (j + 0.5) * c.dx, (k + 0.5) * c.dx);
+        const bool inside = i >= 0 && i < 20 && j >= 0 && k >= 0 && k < 5;
+        const bool water = inside && i < 5 && j < 10;
+        if (inside && !water) continue;
+        ip.x.push_back(x);
+        ip.v.push_back(sph::Vec<3>::Zero());
+        const double p = water ? 1000 * 9.81 * (0.2 - x[1]) : 0.0;
+        ip.p.push_back(p);
+        ip.rho.push_back(physics::TaitEos(1000, c.water.c0).density(p));
+        ip.phase.push_back(static_cast<std::uint8_t>(water ? scene::Phase::Water : scene::Phase::Wall));
+        ip.flags.push_back(0);
+      }
+    }
+  }
+  sim::Simulation<3> s(c, ip);
+  probes::ProbeSet<3> probes(c);
+  sim::Observer<3> quiet;
+  const auto outcome = sim::run(s, probes, static_cast<sim::Output<3>*>(nullptr), quiet);
+  ASSERT_EQ(outcome.status, sim::RunStatus::Completed) << outcome.diagnostic->message();
+  const auto& front = probes.series()[0];
+  EXPECT_NEAR(front.values.front(), 0.09, 1e-9);
+  EXPECT_GT(front.values.back(), 0.13);  // the column has started to collapse
+}
+
+}  // namespace
+}  // namespace landslide::testing

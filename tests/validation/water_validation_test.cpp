@@ -1,0 +1,159 @@
+// Water validation cases V1, V2, V3, V6 and hard case H6 at coarse resolution, against the
+// analytic solutions and the reference data in tests/data. The fine versions are in bench/.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reference_data.hpp"
+#include "scene_run.hpp"
+
+namespace landslide::testing {
+namespace {
+
+using sph::Field;
+
+constexpr std::uint8_t kWater = 0;
+
+struct HydrostaticCheck {
+  double l2_error = 0.0;  // of ρ0 g H, below the top 2h
+  double max_speed = 0.0;
+  bool all_inside = true;
+};
+
+HydrostaticCheck check_hydrostatic(const SceneRun& r, double depth) {
+  const auto& st = r.sim->particles();
+  const auto* x = st.vec(Field::Position);
+  const auto* v = st.vec(Field::Velocity);
+  const double* p = st.f64(Field::Pressure);
+  const auto* phase = st.u8(Field::Phase);
+  const double rho_g = r.config.water.rho0 * 9.81;
+  HydrostaticCheck c;
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    if (phase[i] != kWater) continue;
+    c.max_speed = std::max(c.max_speed, v[i].norm());
+    c.all_inside = c.all_inside && x[i][0] > r.config.domain_lo[0] && x[i][0] < r.config.domain_hi[0] &&
+                   x[i][1] > r.config.domain_lo[1] && x[i][1] < r.config.domain_hi[1];
+    if (x[i][1] > depth - 2.0 * r.config.h) continue;
+    const double e = p[i] - rho_g * (depth - x[i][1]);
+    sum += e * e;
+    ++n;
+  }
+  c.l2_error = std::sqrt(sum / n) / (rho_g * depth);
+  return c;
+}
+
+// V1: still water stays hydrostatic. Coarse: H/dx = 25, to t = 10 sqrt(H/g).
+TEST(V1Hydrostatic, PressureStaysHydrostaticAndWaterAtRest) {
+  const auto r = run_scene("scenes/hydrostatic_tank.yaml", {"resolution.dx=0.02", "run.output_interval=0"});
+  ASSERT_EQ(r.outcome.status, sim::RunStatus::Completed) << r.outcome.diagnostic->message();
+  const auto c = check_hydrostatic(r, 0.5);
+  EXPECT_LT(c.l2_error, 0.01) << "pressure error, fraction of rho g H";
+  EXPECT_LT(c.max_speed, 0.02 * std::sqrt(9.81 * 0.5));
+  EXPECT_TRUE(c.all_inside);
+  const auto& p = r.series("p_bottom");
+  EXPECT_NEAR(p.values.back(), 1000 * 9.81 * 0.48, 0.02 * 1000 * 9.81 * 0.5);
+}
+
+// H6: the same tank left alone for 100 sqrt(H/g) drifts no further than V1 allows.
+TEST(H6LongRest, NoDriftOver100CharacteristicTimes) {
+  const double depth = 0.1;
+  const auto r = run_scene("tests/scenes/h6_long_rest.yaml", {});
+  ASSERT_EQ(r.outcome.status, sim::RunStatus::Completed) << r.outcome.diagnostic->message();
+  const auto c = check_hydrostatic(r, depth);
+  EXPECT_LT(c.l2_error, 0.02);
+  EXPECT_LT(c.max_speed, 0.02 * std::sqrt(9.81 * depth));
+  EXPECT_TRUE(c.all_inside);
+  // Energy stays bounded: after the lattice's first settling, no drift in either direction.
+  const auto& e = r.series("energy");
+  const std::size_t rows = e.t.size();
+  const double first = e.values[2], middle = e.values[3 * (rows / 2) + 2], last = e.values[3 * (rows - 1) + 2];
+  EXPECT_NEAR(last / first, 1.0, 0.01);
+  EXPECT_NEAR(last / middle, 1.0, 0.002);
+}
+
+// V2: Martin & Moyce (1952) surge front, coarse 2a/dx = 28.
+TEST(V2MartinMoyce, SurgeFrontFollowsTheExperiment) {
+  const auto r = run_scene("scenes/dam_break_martin_moyce.yaml", {"resolution.dx=0.004", "run.output_interval=0"});
+  ASSERT_EQ(r.outcome.status, sim::RunStatus::Completed) << r.outcome.diagnostic->message();
+  const auto ref = read_csv(source_path("tests/data/martin_moyce_1952_surge_front.csv"));
+  const auto& front = r.series("front");
+  const double a = 0.05715, scale = std::sqrt(2.0 * 9.81 / a);
+  std::vector<double> t_star, z;
+  for (std::size_t k = 0; k < front.t.size(); ++k) {
+    t_star.push_back(front.t[k] * scale);
+    z.push_back(front.values[k] / a);
+  }
+  double sum = 0.0, worst = 0.0;
+  for (std::size_t k = 0; k < ref.columns[0].size(); ++k) {
+    const double e = std::abs(interpolate(t_star, z, ref.columns[0][k]) - ref.columns[1][k]) / ref.columns[1][k];
+    sum += e;
+    worst = std::max(worst, e);
+  }
+  const double mean = sum / static_cast<double>(ref.columns[0].size());
+  RecordProperty("mean_error", std::to_string(mean));
+  EXPECT_LT(mean, 0.15);
+  EXPECT_LT(worst, 0.25);
+}
+
+// V3: Buchner (2002) wall pressure at P1, coarse H/dx = 30.
+TEST(V3Buchner, ImpactTimeAndPressureAtP1) {
+  const auto r = run_scene("scenes/dam_break_buchner.yaml", {"resolution.dx=0.02", "run.output_interval=0",
+                                                             "run.end_time=1.45", "run.sample_interval=0.002"});
+  ASSERT_EQ(r.outcome.status, sim::RunStatus::Completed) << r.outcome.diagnostic->message();
+  const auto& p1 = r.series("P1");
+  const double h = 0.6, ts = std::sqrt(9.81 / h), ps = 1000 * 9.81 * h;
+  double impact = -1, peak = 0, plateau_sum = 0;
+  int plateau_n = 0;
+  for (std::size_t k = 0; k < p1.t.size(); ++k) {
+    const double t = p1.t[k] * ts, p = p1.values[k] / ps;
+    if (impact < 0 && p > 0.05) impact = t;
+    if (t < 3.2) peak = std::max(peak, p);
+    if (t >= 3.2 && t <= 5.3) {
+      plateau_sum += p;
+      ++plateau_n;
+    }
+  }
+  const double plateau = plateau_sum / plateau_n;
+  RecordProperty("impact", std::to_string(impact));
+  RecordProperty("plateau", std::to_string(plateau));
+  // Coarse bands: impact within 0.15 of 2.45, the plateau within 40 % of 0.535 (the fine target
+  // is 10 %; bench/ reports the measured value), and a real impact peak.
+  EXPECT_NEAR(impact, 2.45, 0.15);
+  EXPECT_NEAR(plateau, 0.535, 0.4 * 0.535);
+  EXPECT_GT(peak, 0.4);
+}
+
+// V6: a solitary wave keeps its amplitude and celerity. Coarse: h = 0.2 m, h/dx = 10,
+// A/h = 0.2, over 10h of travel.
+TEST(V6SolitaryWave, AmplitudeAndCelerity) {
+  const auto r = run_scene("tests/scenes/solitary_coarse.yaml", {});
+  ASSERT_EQ(r.outcome.status, sim::RunStatus::Completed) << r.outcome.diagnostic->message();
+  const double a = 0.04, c = std::sqrt(9.81 * (0.2 + a));
+  // Crest time at each gauge: celerity from the first to the last downstream gauge.
+  auto crest = [&](const std::string& name, double* t_peak) {
+    const auto& s = r.series(name);
+    double best = -1e9;
+    for (std::size_t k = 0; k < s.t.size(); ++k) {
+      if (s.values[k] > best) {
+        best = s.values[k];
+        *t_peak = s.t[k];
+      }
+    }
+    return best;
+  };
+  double t3 = 0, t5 = 0;
+  const double a3 = crest("g2", &t3);
+  const double a5 = crest("g5", &t5);
+  const double celerity = (5.0 - 3.0) / (t5 - t3);
+  RecordProperty("celerity_ratio", std::to_string(celerity / c));
+  RecordProperty("amplitude_ratio", std::to_string(a5 / a));
+  EXPECT_NEAR(celerity / c, 1.0, 0.05);
+  EXPECT_GT(a5 / a, 0.85);
+  EXPECT_LT(a5 / a, 1.1);
+  EXPECT_GT(a3, 0.85 * a);
+}
+
+}  // namespace
+}  // namespace landslide::testing
