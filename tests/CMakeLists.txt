@@ -20,7 +20,10 @@ add_executable(landslide_solver_tests
 target_include_directories(landslide_solver_tests PRIVATE validation)
 target_link_libraries(landslide_solver_tests PRIVATE landslide_scenefile GTest::gtest_main landslide_warnings)
 target_compile_definitions(landslide_solver_tests PRIVATE LANDSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(landslide_solver_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS solver TIMEOUT 900)
+# One thread per test unless a test asks for more, and passive OpenMP waits: ctest -j2 on two
+# cores must not oversubscribe spinning OpenMP teams.
+gtest_discover_tests(landslide_solver_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS solver TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 
 # The command-line contract of landslide-solve --validate: exit 0 and 2, field paths printed.
 file(GLOB bundled_scenes ${PROJECT_SOURCE_DIR}/scenes/*.yaml)

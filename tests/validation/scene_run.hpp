@@ -35,7 +35,7 @@ struct SceneRun {
 };
 
 // Sets the scene up (asserting it is valid) without running it.
-inline SceneRun prepare_scene(const std::string& rel, const std::vector<std::string>& overrides, int threads = 2) {
+inline SceneRun prepare_scene(const std::string& rel, const std::vector<std::string>& overrides, int threads = 1) {
   const auto loaded = scenefile::load_scene_file(source_path(rel), overrides);
   if (!loaded.ok()) throw std::runtime_error(scenefile::format_issue(loaded.issues.front()));
   const auto scene = scenefile::to_scene(loaded.scenario);
@@ -50,7 +50,7 @@ inline SceneRun prepare_scene(const std::string& rel, const std::vector<std::str
   return r;
 }
 
-inline SceneRun run_scene(const std::string& rel, const std::vector<std::string>& overrides, int threads = 2,
+inline SceneRun run_scene(const std::string& rel, const std::vector<std::string>& overrides, int threads = 1,
                           sim::Output<2>* output = nullptr) {
   SceneRun r = prepare_scene(rel, overrides, threads);
   sim::Observer<2> quiet;
