@@ -87,20 +87,20 @@ def main():
               f"{s['particle_steps_per_second'] / 1e6:.2f} M p-steps/s, error mean {100 * mean:.1f} % max {100 * worst:.1f} %")
     report["speed_vs_error"] = rows
 
-    # (b) Throughput on the reference case, 2 and 1 threads.
-    ref_over = ["run.end_time=0.3"] if args.quick else []
+    # (b) Throughput on the reference case (to t = 1.5 s) with 2 threads, and the 1 -> 2 thread
+    # scaling on its first 0.3 s (the single-thread full run alone would take ~12 minutes).
     through = {}
-    for threads in (2, 1):
-        s = run(args.solver, "bench/scenes/dam_break_reference.yaml", ref_over, threads, work, f"ref_{threads}")
-        through[str(threads)] = {"particles": s["particles"]["total"], "steps": s["steps"],
-                                 "simulated_time": s["simulated_time"], "wall_seconds": s["wall_seconds"],
-                                 "particle_steps_per_second": s["particle_steps_per_second"],
-                                 "wall_seconds_per_simulated_second": s["wall_seconds_per_simulated_second"],
-                                 "max_rss_kb": s["max_rss_kb"]}
-        print(f"reference case, {threads} thread(s): {s['particle_steps_per_second'] / 1e6:.2f} M particle-steps/s, "
+    cases = [("2", 2, ["run.end_time=0.3"] if args.quick else []), ("1 (t <= 0.3 s)", 1, ["run.end_time=0.3"]),
+             ("2 (t <= 0.3 s)", 2, ["run.end_time=0.3"])]
+    for label, threads, over in cases[:1] if args.quick else cases:
+        s = run(args.solver, "bench/scenes/dam_break_reference.yaml", over, threads, work, f"ref_{threads}_{len(over)}")
+        through[label] = {"threads": threads, "particles": s["particles"]["total"], "steps": s["steps"],
+                          "simulated_time": s["simulated_time"], "wall_seconds": s["wall_seconds"],
+                          "particle_steps_per_second": s["particle_steps_per_second"],
+                          "wall_seconds_per_simulated_second": s["wall_seconds_per_simulated_second"],
+                          "max_rss_kb": s["max_rss_kb"]}
+        print(f"reference case, {label} thread(s): {s['particle_steps_per_second'] / 1e6:.2f} M particle-steps/s, "
               f"{s['wall_seconds']:.1f} s wall for {s['simulated_time']:.2f} s simulated")
-        if args.quick:
-            break
     report["throughput"] = through
 
     # (c) Cost vs particle count and (d) memory: the reference case at 4 spacings, short runs.
@@ -160,9 +160,10 @@ def write_markdown(r, prev):
         lines.append(f"| {threads} | {t['particles']} | {t['steps']} | {t['wall_seconds']:.1f} | "
                      f"{t['particle_steps_per_second'] / 1e6:.2f} [{fmt(p, 1e6)}] | "
                      f"{t['wall_seconds_per_simulated_second']:.1f} | {t['max_rss_kb'] / 1024:.1f} |")
-    if "1" in r["throughput"] and "2" in r["throughput"]:
-        sp = r["throughput"]["2"]["particle_steps_per_second"] / r["throughput"]["1"]["particle_steps_per_second"]
-        lines += ["", f"Scaling 1 -> 2 threads: {sp:.2f}x."]
+    one, two = r["throughput"].get("1 (t <= 0.3 s)"), r["throughput"].get("2 (t <= 0.3 s)")
+    if one and two:
+        sp = two["particle_steps_per_second"] / one["particle_steps_per_second"]
+        lines += ["", f"Scaling 1 -> 2 threads (reference case, t <= 0.3 s): {sp:.2f}x."]
     lines += ["", "## Cost vs particle count (reference case, t = 0.1 s, 2 threads)", "",
               "| dx (m) | particles | M particle-steps/s | max RSS (MiB) |", "|---|---|---|---|"]
     for s in r["sizes"]:

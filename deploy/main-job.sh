@@ -2,11 +2,12 @@
 # The README's main-job command: install, build, start landslided on loopback with its
 # embedded defaults (data directory ./data), run the main job against it, stop the daemon.
 #
-# What the main job is today: the solver does not run scenes yet (issue 3), so the job
-# validates every bundled scene on the server (particles, time step, cost) and asks for the
-# Heller & Hager screening estimate of the bundled fast subaerial slide. When the solver and
-# the job service land, this script submits the slide scene, watches it with a progress bar,
-# and ends with the gauge results and a plot.
+# What the main job is today: the daemon validates every bundled scene (particles, time step,
+# cost) and screens the bundled fast subaerial slide with Heller & Hager (2010); then the
+# water solver runs the Martin & Moyce dam break with a progress bar and the job ends with its
+# probe results and a plot against the experiment. Until the job service lands (issue 5) the
+# run goes through landslide-solve; then this script submits it to the daemon and watches it,
+# and once soil-water coupling lands the job is the subaerial slide itself.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -41,3 +42,13 @@ echo "Heller & Hager (2010) screening of scenes/fast_slide_subaerial.yaml" \
      "(V_s = 5 m/s, s = 0.15 m, 0.12 m^3 per metre, h = 0.3 m, 45°):"
 "$bin/client/cli/landslide" screen --speed 5 --thickness 0.15 --volume 0.06 --width 0.5 --density 1620 \
     --porosity 0.39 --depth 0.3 --angle 45 --distance 1 --distance 2 --distance 3 --distance 4
+
+echo
+out="$data/main_job"
+mkdir -p "$out"
+echo "Running scenes/dam_break_martin_moyce.yaml (water solver, 2 threads):" >&2
+"$bin/solver/landslide-solve" scenes/dam_break_martin_moyce.yaml --out "$out/dam_break_martin_moyce.h5" \
+    --threads 2 --summary-json "$out/dam_break_martin_moyce.summary.json"
+PYTHONPATH=client/python /usr/bin/python3 -m landslide_client "$out/dam_break_martin_moyce.h5" \
+    -o "$out/dam_break_martin_moyce.png" --martin-moyce front \
+    --reference-csv tests/data/martin_moyce_1952_surge_front.csv

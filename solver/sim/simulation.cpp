@@ -119,6 +119,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   double* drho = store_.f64(Field::DensityRate);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   const std::uint8_t* flags = store_.u8(Field::Flags);
+  double* pterm = store_.f64(Field::PressureTerm);
+  double* vol = store_.f64(Field::Volume);
   const WaterModel& w = config_.water;
   const double m = w.mass;
   const double support2 = std::pow(Kernel::support * config_.h, 2);
@@ -130,7 +132,10 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   // Fluid pressure from the predicted density.
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
-    if (phase[i] == kWater) p[i] = eos_.pressure(rp[i]);
+    if (phase[i] != kWater) continue;
+    p[i] = eos_.pressure(rp[i]);
+    pterm[i] = p[i] / (rp[i] * rp[i]);
+    vol[i] = m / rp[i];
   }
 
   // Walls: pressure, density and (no-slip) velocity extrapolated from the fluid.
@@ -150,6 +155,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
     const double pw = std::max(0.0, sums.pressure(g));
     p[i] = pw;
     rp[i] = eos_.density(pw);
+    pterm[i] = pw / (rp[i] * rp[i]);
+    vol[i] = m / rp[i];
     vp[i] = (flags[i] & sph::kNoSlip) ? sums.no_slip_velocity(Vec<D>::Zero()) : Vec<D>::Zero();
   }
 
@@ -168,7 +175,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
     const Vec<D> xi = x[i];
     const Vec<D> vi = vp[i];
     const double rhoi = rp[i];
-    const double pi_rho2 = p[i] / (rhoi * rhoi);
+    const double pi_rho2 = pterm[i];
     Vec<D> acc = g;
     double rate = 0.0;
     grid_.for_each_neighbour(i, [&](std::size_t j) {
@@ -181,11 +188,11 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       const Vec<D> vij = vi - vp[j];
       const bool wall = phase[j] == kWall;
       const bool viscous = !wall || (flags[j] & sph::kNoSlip);
-      double scalar = physics::pressure_gradient_factor(m, pi_rho2, p[j] / (rhoj * rhoj));
+      double scalar = physics::pressure_gradient_factor(m, pi_rho2, pterm[j]);
       if (viscous && !laminar) scalar -= m * av.pi(vij.dot(xij), r2, w.c0, 0.5 * (rhoi + rhoj));
       // Continuity sees the wall's own velocity (at rest), not its no-slip dummy velocity.
       rate += physics::continuity_rate<D>(m, wall ? vi : vij, xij) * f;
-      if (diffuse && !wall) rate += ddt.rate(rhoi, rhoj, xi[sph::kVertical] - x[j][sph::kVertical], f, m / rhoj);
+      if (diffuse && !wall) rate += ddt.rate(rhoi, rhoj, xi[sph::kVertical] - x[j][sph::kVertical], f, vol[j]);
       acc += (scalar * f) * xij;
       if (viscous && laminar) acc += lam.factor(m, f, r2, rhoi, rhoj) * vij;
       if (wall) acc += repulsion.factor(std::sqrt(r2)) * xij;

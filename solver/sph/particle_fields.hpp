@@ -23,6 +23,8 @@ enum class Field : std::uint8_t {
   Phase,         // scene::Phase
   Id,            // stable particle id (initial index), survives reordering
   Flags,         // per-particle bits, e.g. kNoSlip on wall particles
+  PressureTerm,  // p/ρ², per evaluation: keeps a division out of every pair
+  Volume,        // m/ρ, per evaluation
   Count
 };
 
@@ -52,6 +54,8 @@ inline constexpr std::array<FieldSpec, kFieldCount> kFieldTable{{
     {Field::Phase, "phase", ScalarType::U8, 1, true, true},
     {Field::Id, "id", ScalarType::I32, 1, true, true},
     {Field::Flags, "flags", ScalarType::U8, 1, false, true},
+    {Field::PressureTerm, "pressure_term", ScalarType::F64, 1, false, false},
+    {Field::Volume, "volume", ScalarType::F64, 1, false, false},
 }};
 
 constexpr const FieldSpec& spec(Field f) { return kFieldTable[static_cast<std::size_t>(f)]; }
