@@ -123,6 +123,7 @@ int main(int argc, char** argv) {
   meta.integrator = "kick_drift_kick";
 
   landslide::sim::Simulation<2> sim(setup.config, setup.particles);
+  setup.particles = {};  // the store holds the particles now; free the setup copy
   landslide::probes::ProbeSet<2> probes(setup.config);
   landslide::io::RunFiles<2> files(out_path, meta);
   if (!resume_path.empty()) {

@@ -1,6 +1,7 @@
 #include "sim/setup.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "geometry/polygon.hpp"
@@ -85,6 +86,15 @@ Setup2 setup_2d(const scene::Scene& s) {
   std::vector<double> region_top;
   for (const auto& r : s.water.regions) region_top.push_back(geometry::bounds(scene::region_outline(r)).max.y());
   InitialParticles<2>& ip = out.particles;
+  // Exact capacity: push_back's doubling would otherwise hold up to twice the layout in memory.
+  const auto counts = scene::count_layout(s, dx, std::numeric_limits<std::int64_t>::max() - 1);
+  const auto total = static_cast<std::size_t>(counts.total());
+  ip.x.reserve(total);
+  ip.v.reserve(total);
+  ip.rho.reserve(total);
+  ip.p.reserve(total);
+  ip.phase.reserve(total);
+  ip.flags.reserve(total);
   scene::visit_layout(s, dx, [&](const scene::LayoutPoint& lp) {
     sph::Vec<2> v = sph::Vec<2>::Zero();
     double p = 0.0, rho = w.rho0;
