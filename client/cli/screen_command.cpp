@@ -1,12 +1,11 @@
 // landslide screen --volume V --thickness S --speed VS --depth H --angle A [--width B]
 //                  [--density RHO] [--porosity N] [--distance X]...
 // Heller & Hager (2010) impulse-wave estimate from the server, with the validity checks.
-#include <google/protobuf/util/json_util.h>
-
 #include <cstdio>
 #include <iostream>
 
 #include "commands.hpp"
+#include "scenefile/scene_file.hpp"
 
 namespace landslide::cli {
 
@@ -36,12 +35,7 @@ Runner add_screen_command(CLI::App& app, const GlobalOptions& global) {
     const auto status = conn.stub().Screen(ctx.get(), *req, &r);
     if (!status.ok()) return report_rpc_error("screen", status);
     if (global.json) {
-      google::protobuf::util::JsonPrintOptions options;
-      options.preserve_proto_field_names = true;
-      options.always_print_primitive_fields = true;
-      std::string out;
-      (void)google::protobuf::util::MessageToJsonString(r, &out, options);
-      std::cout << out << "\n";
+      std::cout << scenefile::message_to_json(r, false, true) << "\n";
       return kOk;
     }
     std::printf("impulse product P = %.3f  (F = %.2f, S = %.2f, M = %.2f)\n", r.impulse_product(), r.froude(),

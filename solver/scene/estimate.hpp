@@ -6,15 +6,18 @@
 #include "scene/checker.hpp"
 #include "scene/scene.hpp"
 #include "scene/validate.hpp"
+#include "sph/particle_store.hpp"
 
 namespace landslide::scene {
 
-// Expected resident bytes per particle of each phase, from the solver's field lists.
+// Resident bytes per particle: the field table's storage plus the grid's two indices. Every
+// phase shares one store today; soil adds its stress state when it lands (estimated here).
 struct MemoryModel {
-  std::int64_t water = 136;
-  std::int64_t soil = 240;
-  std::int64_t rigid = 96;
-  std::int64_t wall = 72;
+  static constexpr std::int64_t kGridBytes = 8;
+  std::int64_t water = static_cast<std::int64_t>(sph::ParticleStore<2>::total_bytes_per_particle()) + kGridBytes;
+  std::int64_t soil = water + 13 * 8;  // σ (4), its predictor (4) and rate (4), ε_p
+  std::int64_t rigid = water;
+  std::int64_t wall = water;
 };
 
 // The water sound speed the solver will use: the scene's, or max(10 U_max, 10 sqrt(g H)).

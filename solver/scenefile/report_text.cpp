@@ -1,7 +1,5 @@
 #include "scenefile/report_text.hpp"
 
-#include <google/protobuf/util/json_util.h>
-
 #include <cstdio>
 
 namespace landslide::scenefile {
@@ -65,13 +63,6 @@ v1::ValidationReport report_from_parse_issues(const std::vector<ParseIssue>& iss
   return report;
 }
 
-std::string report_to_json(const v1::ValidationReport& report) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  std::string out;
-  (void)google::protobuf::util::MessageToJsonString(report, &out, options);
-  return out;
-}
+std::string report_to_json(const v1::ValidationReport& report) { return message_to_json(report, false, true); }
 
 }  // namespace landslide::scenefile

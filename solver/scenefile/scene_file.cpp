@@ -69,12 +69,13 @@ std::string format_issue(const ParseIssue& issue, const std::string& file) {
   return out + issue.message;
 }
 
-std::string scenario_to_json(const v1::Scenario& scenario, bool pretty) {
+std::string message_to_json(const google::protobuf::Message& message, bool pretty, bool defaults) {
   google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;
   options.add_whitespace = pretty;
+  options.always_print_primitive_fields = defaults;
   std::string out;
-  (void)google::protobuf::util::MessageToJsonString(scenario, &out, options);
+  (void)google::protobuf::util::MessageToJsonString(message, &out, options);
   return out;
 }
 

@@ -23,7 +23,13 @@ LoadResult load_scene_file(const std::string& path, const std::vector<std::strin
 // "path:line: field: message" (parts omitted when empty), for terminals and logs.
 std::string format_issue(const ParseIssue& issue, const std::string& file = "");
 
-// The protobuf JSON mapping of a scenario with proto field names (valid YAML as well).
-std::string scenario_to_json(const v1::Scenario& scenario, bool pretty = true);
+// Any message as protobuf JSON with proto field names (the form scene files and --json use).
+// `defaults` prints fields at their default value too (for reports read by scripts).
+std::string message_to_json(const google::protobuf::Message& message, bool pretty, bool defaults);
+
+// The protobuf JSON mapping of a scenario (valid YAML as well).
+inline std::string scenario_to_json(const v1::Scenario& scenario, bool pretty = true) {
+  return message_to_json(scenario, pretty, false);
+}
 
 }  // namespace landslide::scenefile
