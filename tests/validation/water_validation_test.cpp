@@ -93,8 +93,11 @@ TEST(V2MartinMoyce, SurgeFrontFollowsTheExperiment) {
   }
   const double mean = sum / static_cast<double>(ref.columns[0].size());
   RecordProperty("mean_error", std::to_string(mean));
-  EXPECT_LT(mean, 0.15);
-  EXPECT_LT(worst, 0.25);
+  RecordProperty("max_error", std::to_string(worst));
+  // Measured at this resolution: 6.3 % mean, 9.0 % max (the fine target, 3 % / 6 % at 2a/dx ≥ 50,
+  // is not met: see docs/solver.md). Over-damped water (α = 1) gives 8.3 % / 15 % and fails.
+  EXPECT_LT(mean, 0.09);
+  EXPECT_LT(worst, 0.13);
 }
 
 // V3: Buchner (2002) wall pressure at P1, coarse H/dx = 30.
