@@ -82,7 +82,7 @@ int ProbeSet<D>::sample_due(const sim::Simulation<D>& sim) {
 }
 
 template <int D>
-double ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s, std::size_t probe_index,
+void ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s, std::size_t probe_index,
                                  double* out) const {
   const auto& store = sim.particles();
   const std::size_t n = store.size();
@@ -107,7 +107,7 @@ double ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s,
       y_hi = std::max(y_hi, x[i][1]);
     }
     out[0] = kNaN;
-    if (!(y_hi >= y_lo)) return out[0];
+    if (!(y_hi >= y_lo)) return;
     auto fraction = [&](double y) {
       double f = 0.0;
       for (const std::size_t i : column_) {
@@ -129,12 +129,12 @@ double ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s,
       if (f >= 0.5) {
         const double surface = y + (y_prev - y) * (f - 0.5) / (f - f_prev);
         out[0] = surface - config_.still_water_level;
-        return out[0];
+        return;
       }
       y_prev = y;
       f_prev = f;
     }
-    return out[0];
+    return;
   }
 
   const auto& spec = config_.probes[probe_index];
@@ -184,7 +184,6 @@ double ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s,
       out[0] = kNaN;  // slide probes: validation keeps them out of water-only runs
       break;
   }
-  return out[0];
 }
 
 template <int D>

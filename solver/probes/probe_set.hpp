@@ -52,7 +52,7 @@ class ProbeSet {
   static GaugeSummary summarise(const Series& gauge, double threshold);
 
  private:
-  double sample_value(const sim::Simulation<D>& sim, const Series& s, std::size_t probe_index, double* out) const;
+  void sample_value(const sim::Simulation<D>& sim, const Series& s, std::size_t probe_index, double* out) const;
 
   sim::Config<D> config_;
   std::vector<Series> series_;

@@ -25,7 +25,6 @@ struct WaterModel {
 // The terms a scene switches on. A water-only scene costs exactly a water solver.
 struct PhysicsPlan {
   bool water = false;
-  bool soil = false;  // Drucker–Prager slides (not yet integrated: validation refuses them)
   bool damping = false;
   std::vector<std::string> describe() const;
 };
@@ -49,7 +48,6 @@ struct Config {
   PhysicsPlan plan;
   double dx = 0.0, h = 0.0;
   scene::Kernel kernel = scene::Kernel::CubicSpline;
-  scene::Integrator integrator = scene::Integrator::KickDriftKick;
   double cfl = 0.2;
   sph::Vec<D> gravity = sph::Vec<D>::Zero();
   sph::Vec<D> grid_lo = sph::Vec<D>::Zero(), grid_hi = sph::Vec<D>::Zero();

@@ -19,7 +19,6 @@ std::vector<std::string> PhysicsPlan::describe() const {
     terms.insert(terms.end(), {"water: continuity + density diffusion", "water: Tait EOS",
                                "water: pressure gradient + viscosity", "water-wall: Adami dummy particles + short-range repulsion"});
   }
-  if (soil) terms.emplace_back("soil: Drucker-Prager");
   if (damping) terms.emplace_back("water: damping zones");
   return terms;
 }
@@ -36,7 +35,6 @@ Setup2 setup_2d(const scene::Scene& s) {
   c.dx = dx;
   c.h = s.numerics.smoothing_ratio * dx;
   c.kernel = s.numerics.kernel;
-  c.integrator = s.numerics.integrator;
   c.cfl = s.numerics.cfl;
   c.gravity = sph::Vec<2>(s.gravity.x(), s.gravity.y());
   c.domain_lo = sph::Vec<2>(s.domain->min.x(), s.domain->min.y());

@@ -29,7 +29,6 @@ class Simulation {
   const sph::ParticleStore<D>& particles() const { return store_; }
   std::size_t size() const { return store_.size(); }
   std::size_t fluid_count() const { return fluid_count_; }
-  const physics::TaitEos& eos() const { return eos_; }
 
   double time() const { return time_; }
   double dt() const { return dt_; }
