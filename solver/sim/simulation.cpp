@@ -183,7 +183,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       const Vec<D> xij = xi - x[j];
       const double r2 = xij.squaredNorm();
       if (r2 >= support2) return;
-      const double f = kernel.grad_factor(std::sqrt(r2));
+      const double r = std::sqrt(r2);
+      const double f = kernel.grad_factor(r);
       const double rhoj = rp[j];
       const Vec<D> vij = vi - vp[j];
       const bool wall = phase[j] == kWall;
@@ -195,7 +196,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       if (diffuse && !wall) rate += ddt.rate(rhoi, rhoj, xi[sph::kVertical] - x[j][sph::kVertical], f, vol[j]);
       acc += (scalar * f) * xij;
       if (viscous && laminar) acc += lam.factor(m, f, r2, rhoi, rhoj) * vij;
-      if (wall) acc += repulsion.factor(std::sqrt(r2)) * xij;
+      if (wall) acc += repulsion.factor(r) * xij;
     });
     a[i] = acc;
     drho[i] = rate;
