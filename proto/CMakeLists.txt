@@ -3,7 +3,7 @@
 # the source dir to the import path and breaks `#include "landslide/v1/..."`.
 set(PROTO_SRC_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(PROTO_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
-set(MESSAGE_PROTOS scenario validation service)
+set(MESSAGE_PROTOS scenario validation service status)
 
 set(message_srcs)
 foreach(name IN LISTS MESSAGE_PROTOS)

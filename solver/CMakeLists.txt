@@ -30,11 +30,12 @@ add_library(landslide_scenefile STATIC
   scenefile/report_text.cpp
   scenefile/scene_file.cpp
   scenefile/translate.cpp
+  scenefile/run_metadata.cpp
 )
 target_include_directories(landslide_scenefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(landslide_scenefile PRIVATE LANDSLIDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(landslide_scenefile PUBLIC landslide_solver landslide_proto
                       PRIVATE yaml-cpp landslide_warnings)
 
 add_executable(landslide-solve app/landslide_solve.cpp app/run_report.cpp)
-target_compile_definitions(landslide-solve PRIVATE LANDSLIDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(landslide-solve PRIVATE landslide_scenefile CLI11::CLI11 landslide_warnings)

@@ -1,7 +1,9 @@
 #pragma once
-// The gRPC face of the service: translate, validate, delegate. The job RPCs (SubmitJob,
-// GetJob, ...) are answered UNIMPLEMENTED by the generated base class until the job
-// service lands; this class serves what needs no job: validation and screening.
+// The gRPC face of the service: authenticate, translate, delegate. Job behaviour lives in
+// jobs/JobManager, validation and screening in the solver layer; this class maps their
+// answers and refusals (ApiError) to gRPC statuses.
+#include "api/auth.hpp"
+#include "jobs/job_manager.hpp"
 #include "landslide/v1/service.grpc.pb.h"
 #include "scene/validate.hpp"
 
@@ -9,15 +11,30 @@ namespace landslide::server {
 
 class LandslideService final : public v1::LandslideService::Service {
  public:
-  explicit LandslideService(scene::Limits limits) : limits_(limits) {}
+  LandslideService(scene::Limits limits, JobManager& jobs, const Authenticator& auth)
+      : limits_(limits), jobs_(jobs), auth_(auth) {}
 
-  grpc::Status ValidateScenario(grpc::ServerContext* context, const v1::ValidateScenarioRequest* request,
-                                v1::ValidationReport* response) override;
-  grpc::Status Screen(grpc::ServerContext* context, const v1::ScreenRequest* request,
-                      v1::ScreenResponse* response) override;
+  grpc::Status SubmitJob(grpc::ServerContext*, const v1::SubmitJobRequest*, v1::Job*) override;
+  grpc::Status GetJob(grpc::ServerContext*, const v1::GetJobRequest*, v1::Job*) override;
+  grpc::Status ListJobs(grpc::ServerContext*, const v1::ListJobsRequest*, v1::ListJobsResponse*) override;
+  grpc::Status CancelJob(grpc::ServerContext*, const v1::CancelJobRequest*, v1::Job*) override;
+  grpc::Status DeleteJob(grpc::ServerContext*, const v1::DeleteJobRequest*, v1::DeleteJobResponse*) override;
+  grpc::Status WatchJob(grpc::ServerContext*, const v1::WatchJobRequest*, grpc::ServerWriter<v1::JobEvent>*) override;
+  grpc::Status StreamGauges(grpc::ServerContext*, const v1::StreamGaugesRequest*,
+                            grpc::ServerWriter<v1::GaugeBatch>*) override;
+  grpc::Status GetResult(grpc::ServerContext*, const v1::GetResultRequest*,
+                         grpc::ServerWriter<v1::ResultChunk>*) override;
+  grpc::Status ValidateScenario(grpc::ServerContext*, const v1::ValidateScenarioRequest*,
+                                v1::ValidationReport*) override;
+  grpc::Status Screen(grpc::ServerContext*, const v1::ScreenRequest*, v1::ScreenResponse*) override;
 
  private:
+  template <typename F>
+  grpc::Status serve(grpc::ServerContext* context, const char* rpc, F&& body);
+
   scene::Limits limits_;
+  JobManager& jobs_;
+  const Authenticator& auth_;
 };
 
 }  // namespace landslide::server

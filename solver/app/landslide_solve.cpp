@@ -18,14 +18,11 @@
 #include "io/run_files.hpp"
 #include "run_report.hpp"
 #include "scenefile/report_text.hpp"
+#include "scenefile/run_metadata.hpp"
 #include "scenefile/scene_file.hpp"
 #include "scenefile/translate.hpp"
 #include "sim/run.hpp"
 #include "sim/setup.hpp"
-
-#ifndef LANDSLIDE_VERSION
-#define LANDSLIDE_VERSION "0"
-#endif
 
 namespace {
 
@@ -114,13 +111,7 @@ int main(int argc, char** argv) {
   }
   if (threads > 0) setup.config.threads = threads;
 
-  landslide::io::RunMetadata meta;
-  meta.scenario_json = landslide::scenefile::scenario_to_json(loaded.scenario, false);
-  meta.scenario_name = loaded.scenario.name();
-  meta.solver_version = LANDSLIDE_VERSION;
-  meta.physics = setup.config.plan.describe();
-  meta.kernel = scene.numerics.kernel == landslide::scene::Kernel::WendlandC2 ? "wendland_c2" : "cubic_spline";
-  meta.integrator = "kick_drift_kick";
+  const auto meta = landslide::scenefile::run_metadata(loaded.scenario, scene, setup.config);
 
   landslide::sim::Simulation<2> sim(setup.config, setup.particles);
   setup.particles = {};  // the store holds the particles now; free the setup copy
@@ -151,7 +142,7 @@ int main(int argc, char** argv) {
     std::cerr << "landslide-solve: run failed: " << outcome.diagnostic->message() << "\n";
     return 1;
   }
-  const double threshold = std::max(1e-3, 0.25 * setup.config.dx);
+  const double threshold = landslide::probes::arrival_threshold(setup.config.dx);
   files.write_result(sim, probes, outcome, threshold);
   const std::string summary = landslide::app::summary_json(sim, probes, outcome, threshold, out_path);
   if (!summary_path.empty()) {

@@ -36,6 +36,10 @@ struct GaugeSummary {
   double threshold = 0.0;     // m
 };
 
+// Arrival threshold of a wave gauge: |η| above a quarter of the particle spacing (and 1 mm),
+// so lattice noise of the surface does not count as the wave's arrival.
+inline double arrival_threshold(double dx) { return dx > 4e-3 ? 0.25 * dx : 1e-3; }
+
 template <int D>
 class ProbeSet {
  public:

@@ -23,12 +23,14 @@ std::vector<std::string> PhysicsPlan::describe() const {
   return terms;
 }
 
+std::optional<std::string> unsupported(const scene::Scene& s) {
+  if (s.dimension != 2) return "dimension: only 2D scenes run in this version";
+  if (!s.slides.empty()) return "slides[0]: slides do not run yet (soil arrives with the Drucker-Prager solver)";
+  return std::nullopt;
+}
+
 Setup2 setup_2d(const scene::Scene& s) {
-  if (s.dimension != 2) throw std::invalid_argument("dimension: only 2D scenes run in this version");
-  for (std::size_t i = 0; i < s.slides.size(); ++i) {
-    throw std::invalid_argument("slides[" + std::to_string(i) +
-                                "]: slides do not run yet (soil arrives with the Drucker-Prager solver)");
-  }
+  if (auto why = unsupported(s)) throw std::invalid_argument(*why);
   Setup2 out;
   Config<2>& c = out.config;
   const double dx = scene::resolved_dx(s);

@@ -1,0 +1,109 @@
+#pragma once
+// JobManager: the job service's behaviour behind the gRPC layer (docs/daemon.md). Validates
+// and admits submissions (limits, quotas, idempotency), keeps the queue in the JobStore,
+// hands attempts to the Executor by priority then age, keeps each job's event and gauge
+// logs for the streams, recovers interrupted jobs at start-up and drains at shutdown.
+// Plain C++ and protobuf messages: no gRPC here, so its concurrency is unit-tested (TSan).
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "jobs/event_log.hpp"
+#include "jobs/executor.hpp"
+#include "jobs/gauge_log.hpp"
+#include "landslide/v1/service.pb.h"
+#include "scene/validate.hpp"
+#include "store/job_store.hpp"
+
+namespace landslide::server {
+
+struct Caller {
+  std::string user;
+  bool admin = false;
+};
+
+enum class ErrorCode { InvalidArgument, NotFound, FailedPrecondition, ResourceExhausted, Unavailable };
+
+// A refusal the caller can act on; the API layer maps it to a gRPC status.
+class ApiError : public std::runtime_error {
+ public:
+  ApiError(ErrorCode c, const std::string& message) : std::runtime_error(message), code(c) {}
+  ErrorCode code;
+  std::optional<v1::ValidationReport> report;  // for an invalid scenario
+};
+
+struct ManagerOptions {
+  std::string data_dir;
+  int threads_per_job = 1;
+  scene::Limits limits;
+  int max_active_jobs_per_user = 100;
+  std::int64_t result_quota_bytes = 0;  // per user; 0 = unlimited
+  int max_attempts = 3;                 // crash interruptions before a job fails
+  double progress_interval = 0.5;       // wall s
+  double default_checkpoint_interval = 0.0;
+};
+
+class JobManager final : private JobSink {
+ public:
+  JobManager(ManagerOptions options, JobStore& store, Executor& executor);
+  ~JobManager() override;
+
+  // Requeues jobs a crash interrupted (or fails those out of attempts) and starts the queue.
+  void start();
+  // Stops accepting, stops running jobs at a checkpoint and requeues them, ends open streams
+  // (UNAVAILABLE) and waits for the executor. Idempotent.
+  void shutdown();
+
+  v1::Job submit(const Caller& caller, const v1::SubmitJobRequest& request);
+  v1::Job get(const Caller& caller, const std::string& job_id, bool include_scenario);
+  v1::ListJobsResponse list(const Caller& caller, const v1::ListJobsRequest& request);
+  v1::Job cancel(const Caller& caller, const std::string& job_id);
+  void remove(const Caller& caller, const std::string& job_id);
+
+  using Cancelled = std::function<bool()>;
+  // Sends the job's events through `write` (false: the client has gone) until the terminal one.
+  void watch(const Caller& caller, const v1::WatchJobRequest& request,
+             const std::function<bool(const v1::JobEvent&)>& write, const Cancelled& cancelled);
+  void stream_gauges(const Caller& caller, const v1::StreamGaugesRequest& request,
+                     const std::function<bool(const v1::GaugeBatch&)>& write, const Cancelled& cancelled);
+  // The result file of a job that has one (SUCCEEDED, or CANCELLED with a partial result).
+  std::string result_path(const Caller& caller, const std::string& job_id);
+
+ private:
+  struct LiveJob {
+    std::shared_ptr<EventLog> events;
+    std::shared_ptr<GaugeLog> gauges;
+    std::shared_ptr<RunControl> control;  // set while an attempt runs
+    std::string cancelled_by;
+    bool deleted = false;  // DeleteJob while running: remove the files once it stops
+  };
+
+  JobRecord visible_job(const Caller& caller, const std::string& job_id);
+  std::string job_dir(const std::string& job_id) const;
+  LiveJob& live_job(const JobRecord& record);  // mutex_ held
+  void dispatch();                              // mutex_ held
+  void attempt_done(const JobLaunch& launch, const JobOutcome& outcome);
+  void remove_files(const std::string& job_id) const;
+
+  // JobSink, called from the job's thread.
+  void on_event(const std::string& job_id, v1::JobEvent event) override;
+  void on_progress(const std::string& job_id, const v1::JobProgress& progress) override;
+  void on_gauges(const std::string& job_id, const std::vector<probes::Series>& series, bool reset) override;
+
+  const ManagerOptions options_;
+  JobStore& store_;
+  Executor& executor_;
+  std::mutex mutex_;
+  std::map<std::string, LiveJob> live_;
+  int running_ = 0;
+  bool accepting_ = true;
+};
+
+// "j-" and 16 hex digits.
+bool is_job_id(const std::string& s);
+
+}  // namespace landslide::server

@@ -1,0 +1,157 @@
+#include "jobs/job_runner.hpp"
+
+#include <filesystem>
+
+#include "io/run_files.hpp"
+#include "scenefile/run_metadata.hpp"
+#include "scenefile/scene_file.hpp"
+#include "scenefile/translate.hpp"
+#include "sim/run.hpp"
+#include "sim/setup.hpp"
+
+namespace landslide::server {
+namespace {
+
+v1::Summary summary_of(const probes::ProbeSet<2>& probes, double threshold) {
+  v1::Summary summary;
+  for (const auto& s : probes.series()) {
+    if (!s.gauge) continue;
+    const auto g = probes::ProbeSet<2>::summarise(s, threshold);
+    auto* out = summary.add_gauges();
+    out->set_gauge(s.name);
+    out->set_max_crest(g.max_crest);
+    out->set_min_trough(g.min_trough);
+    out->set_arrival_time(g.arrival_time);
+  }
+  return summary;
+}
+
+// Feeds the daemon from inside the run loop; runs on the job's own thread.
+class JobObserver final : public sim::Observer<2> {
+ public:
+  JobObserver(const JobLaunch& launch, JobSink& sink, const sim::Simulation<2>& sim, double threshold)
+      : launch_(launch), sink_(sink), sim_(sim), threshold_(threshold) {}
+
+  void on_progress(const sim::Progress& p) override {
+    v1::JobProgress progress;
+    progress.set_fraction(p.fraction);
+    progress.set_sim_time(p.time);
+    progress.set_step(p.step);
+    progress.set_dt(p.dt);
+    progress.set_wall_seconds(p.wall_seconds);
+    progress.set_eta_seconds(p.eta_seconds);
+    progress.set_particle_steps_per_second(p.particle_steps_per_second);
+    sink_.on_progress(launch_.job_id, progress);
+    v1::JobEvent event;
+    *event.mutable_progress() = progress;
+    sink_.on_event(launch_.job_id, std::move(event));
+    if (++progress_events_ % 5 == 0 && probes_) publish_summary();
+    if (sim_.lost_count() > warned_lost_) {
+      warned_lost_ = sim_.lost_count();
+      warn(std::to_string(warned_lost_) + " water particles have left over the top of the domain (splash)");
+    }
+  }
+  void on_samples(const probes::ProbeSet<2>& probes, int) override {
+    probes_ = &probes;
+    sink_.on_gauges(launch_.job_id, probes.series(), false);
+  }
+  bool should_stop() override { return launch_.control->stop.load() != StopRequest::None; }
+
+  void publish_summary() {
+    if (!probes_) return;
+    v1::JobEvent event;
+    *event.mutable_summary() = summary_of(*probes_, threshold_);
+    sink_.on_event(launch_.job_id, std::move(event));
+  }
+  void warn(const std::string& message) {
+    v1::JobEvent event;
+    event.mutable_warning()->set_message(message);
+    sink_.on_event(launch_.job_id, std::move(event));
+  }
+
+ private:
+  const JobLaunch& launch_;
+  JobSink& sink_;
+  const sim::Simulation<2>& sim_;
+  const double threshold_;
+  const probes::ProbeSet<2>* probes_ = nullptr;
+  int progress_events_ = 0;
+  std::int64_t warned_lost_ = 0;
+};
+
+}  // namespace
+
+JobOutcome run_job(const JobLaunch& launch, JobSink& sink) {
+  JobOutcome outcome;
+  v1::Scenario scenario;
+  if (!scenario.ParseFromString(launch.scenario)) {
+    outcome.error = "the stored scenario cannot be read (corrupt job record)";
+    return outcome;
+  }
+  scene::Scene scene = scenefile::to_scene(scenario);
+  if (!(scene.run.checkpoint_interval > 0.0)) {
+    scene.run.checkpoint_interval =
+        launch.default_checkpoint_interval > 0.0 ? launch.default_checkpoint_interval : scene.run.end_time / 10.0;
+  }
+  sim::Setup2 setup;
+  try {
+    setup = sim::setup_2d(scene);
+  } catch (const std::invalid_argument& e) {
+    outcome.error = e.what();
+    return outcome;
+  }
+  setup.config.threads = launch.threads;
+
+  std::error_code ec;
+  std::filesystem::create_directories(launch.job_dir, ec);
+  if (ec) {
+    outcome.error = "cannot create the job directory '" + launch.job_dir + "': " + ec.message();
+    return outcome;
+  }
+  const auto meta = scenefile::run_metadata(scenario, scene, setup.config);
+  const double threshold = probes::arrival_threshold(setup.config.dx);
+  try {
+    sim::Simulation<2> sim(setup.config, setup.particles);
+    setup.particles = {};
+    probes::ProbeSet<2> probes(setup.config);
+    io::RunFiles<2> files((std::filesystem::path(launch.job_dir) / "result.h5").string(), meta);
+    JobObserver observer(launch, sink, sim, threshold);
+
+    const std::string checkpoint = files.checkpoint_path();
+    if (std::filesystem::exists(checkpoint)) {
+      try {
+        io::restore_checkpoint(checkpoint, meta.scenario_json, sim, probes);
+        char t[32];
+        std::snprintf(t, sizeof t, "%.6g", sim.time());
+        observer.warn(std::string("resumed from the checkpoint at t = ") + t + " s");
+      } catch (const std::exception& e) {
+        observer.warn(std::string("checkpoint unusable (") + e.what() + "); starting from t = 0");
+      }
+    }
+    sink.on_gauges(launch.job_id, probes.series(), true);
+
+    sim::RunOptions options;
+    options.progress_interval = launch.progress_interval;
+    const auto run = sim::run(sim, probes, &files, observer, options);
+    observer.publish_summary();
+    if (run.status == sim::RunStatus::Failed) {
+      outcome.error = run.diagnostic->message();
+      return outcome;
+    }
+    if (run.status == sim::RunStatus::Stopped && launch.control->stop.load() == StopRequest::Drain) {
+      outcome.end = RunEnd::Drained;
+      return outcome;
+    }
+    files.write_result(sim, probes, run, threshold);
+    outcome.end = run.status == sim::RunStatus::Completed ? RunEnd::Succeeded : RunEnd::Cancelled;
+    outcome.result_path = files.result_path();
+    outcome.result_bytes = static_cast<std::int64_t>(std::filesystem::file_size(files.result_path()));
+  } catch (const std::exception& e) {
+    // HDF5 and file-system failures (disk full, unwritable directory) end this job only.
+    outcome.end = RunEnd::Failed;
+    outcome.error = std::string("cannot write the job's files: ") + e.what();
+  }
+  return outcome;
+}
+
+}  // namespace landslide::server

@@ -1,0 +1,22 @@
+#include "scenefile/run_metadata.hpp"
+
+#include "scenefile/scene_file.hpp"
+
+#ifndef LANDSLIDE_VERSION
+#error "LANDSLIDE_VERSION must be defined by the build"
+#endif
+
+namespace landslide::scenefile {
+
+io::RunMetadata run_metadata(const v1::Scenario& scenario, const scene::Scene& scene, const sim::Config<2>& config) {
+  io::RunMetadata meta;
+  meta.scenario_json = scenario_to_json(scenario, false);
+  meta.scenario_name = scenario.name();
+  meta.solver_version = LANDSLIDE_VERSION;
+  meta.physics = config.plan.describe();
+  meta.kernel = scene.numerics.kernel == scene::Kernel::WendlandC2 ? "wendland_c2" : "cubic_spline";
+  meta.integrator = "kick_drift_kick";
+  return meta;
+}
+
+}  // namespace landslide::scenefile
