@@ -50,3 +50,14 @@ endif()
 # The scene reference is generated from the proto; a stale committed copy fails here.
 add_test(NAME docs.scene_reference_up_to_date
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/docs/make_scene_reference.py --check)
+
+if(LANDSLIDE_BUILD_SERVER)
+  # The daemon's job store and job manager, without gRPC or the solver (TSan-clean).
+  add_executable(landslide_server_tests
+    server/job_store_test.cpp
+    server/job_manager_test.cpp
+  )
+  target_link_libraries(landslide_server_tests PRIVATE landslide_jobs GTest::gtest_main landslide_warnings)
+  target_compile_definitions(landslide_server_tests PRIVATE LANDSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(landslide_server_tests DISCOVERY_TIMEOUT 60)
+endif()
