@@ -1,0 +1,54 @@
+// The daemon's config file: every key checked, errors name the key.
+#include "config/daemon_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace landslide::server {
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  const auto path = std::filesystem::temp_directory_path() / "daemon_config_test.yaml";
+  std::ofstream(path) << yaml;
+  try {
+    DaemonConfig c;
+    load_config_file(path.string(), c);
+    check_config(c);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DaemonConfig, TheExampleConfigLoads) {
+  DaemonConfig c;
+  load_config_file(std::string(LANDSLIDE_SOURCE_DIR) + "/deploy/landslided.example.yaml", c);
+  EXPECT_NO_THROW(check_config(c));
+  EXPECT_EQ(c.workers, 2);
+  ASSERT_EQ(c.users.size(), 2u);
+  EXPECT_TRUE(c.users[1].admin);
+  EXPECT_EQ(c.max_particles, 2000000);
+}
+
+TEST(DaemonConfig, ErrorsNameTheKey) {
+  EXPECT_NE(error_of("workers: 2\nwrokers: 3\n").find("wrokers: unknown key"), std::string::npos);
+  EXPECT_NE(error_of("limits: {max_particles: lots}\n").find("limits.max_particles: 'lots' is not an integer"),
+            std::string::npos);
+  EXPECT_NE(error_of("workers: 0\n").find("workers: must be within"), std::string::npos);
+  EXPECT_NE(error_of("users: [{name: a, token_sha256: abc}]\n").find("users[0].token_sha256"), std::string::npos);
+  EXPECT_NE(error_of("tls: {cert: a.pem}\n").find("tls: give both"), std::string::npos);
+  EXPECT_NE(error_of("jobs: {progress_interval_s: .nan}\n").find("jobs.progress_interval_s"), std::string::npos);
+  EXPECT_NE(error_of("workers: [1\n").find("daemon_config_test.yaml:"), std::string::npos);
+}
+
+TEST(DaemonConfig, ANetworkAddressNeedsUsers) {
+  EXPECT_NE(error_of("listen: 0.0.0.0:50051\n").find("listen: '0.0.0.0:50051' is reachable"), std::string::npos);
+  EXPECT_EQ(error_of("listen: 127.0.0.1:0\n"), "");
+  const std::string hash(64, 'a');
+  EXPECT_EQ(error_of("listen: 0.0.0.0:1\nusers: [{name: a, token_sha256: " + hash + "}]\n"), "");
+}
+
+}  // namespace
+}  // namespace landslide::server
