@@ -24,6 +24,7 @@ find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 if(LANDSLIDE_BUILD_SERVER)
   find_package(gRPC REQUIRED CONFIG)
+  find_package(OpenSSL REQUIRED)  # SHA-256 of tokens and result files (server and CLI)
 endif()
 
 add_subdirectory(proto)

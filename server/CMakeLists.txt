@@ -4,7 +4,6 @@
 # see gRPC, so jobs/ and store/ are unit-tested (and TSan-checked) without it.
 find_package(spdlog REQUIRED CONFIG)
 find_package(SQLite3 REQUIRED)
-find_package(OpenSSL REQUIRED)
 
 add_library(landslide_jobs STATIC
   config/daemon_config.cpp

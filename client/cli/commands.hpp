@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "connection.hpp"
 
@@ -13,5 +14,6 @@ using Runner = std::function<int()>;
 
 Runner add_validate_command(CLI::App& app, const GlobalOptions& global);
 Runner add_screen_command(CLI::App& app, const GlobalOptions& global);
+std::vector<Runner> add_job_commands(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace landslide::cli

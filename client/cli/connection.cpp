@@ -4,6 +4,9 @@
 #include <fstream>
 #include <iostream>
 
+#include "landslide/v1/status.pb.h"
+#include "scenefile/report_text.hpp"
+
 namespace landslide::cli {
 namespace {
 
@@ -41,8 +44,22 @@ std::unique_ptr<grpc::ClientContext> Connection::context() const {
   return ctx;
 }
 
+std::unique_ptr<grpc::ClientContext> Connection::stream_context() const {
+  auto ctx = std::make_unique<grpc::ClientContext>();
+  if (!token_.empty()) ctx->AddMetadata("authorization", "Bearer " + token_);
+  return ctx;
+}
+
 int report_rpc_error(const std::string& what, const grpc::Status& status) {
-  std::cerr << "landslide: " << what << ": " << status.error_message() << " (" << status.error_code() << ")\n";
+  v1::RpcStatus details;
+  v1::ValidationReport report;
+  if (!status.error_details().empty() && details.ParseFromString(status.error_details()) &&
+      details.details_size() > 0 && details.details(0).UnpackTo(&report)) {
+    std::cerr << "landslide: " << what << ": the server refused the scenario\n"
+              << scenefile::format_report(report, "", "");
+  } else {
+    std::cerr << "landslide: " << what << ": " << status.error_message() << " (" << status.error_code() << ")\n";
+  }
   switch (status.error_code()) {
     case grpc::StatusCode::INVALID_ARGUMENT: return kInvalid;
     case grpc::StatusCode::NOT_FOUND: return kNotFound;

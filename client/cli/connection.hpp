@@ -33,6 +33,8 @@ class Connection {
   // A context with the deadline and, when $LANDSLIDE_TOKEN or $LANDSLIDE_TOKEN_FILE is set,
   // the bearer token (never taken from argv, so it stays out of `ps` and shell history).
   std::unique_ptr<grpc::ClientContext> context() const;
+  // For streams that last as long as a job: the token, no deadline.
+  std::unique_ptr<grpc::ClientContext> stream_context() const;
 
  private:
   GlobalOptions options_;
@@ -42,7 +44,8 @@ class Connection {
 
 std::string resolve_server(const std::string& flag);
 
-// Prints "landslide: <what>: <status message>" on stderr and returns the exit code.
+// Prints "landslide: <what>: <status message>" on stderr (and, for an invalid scenario, the
+// validation report carried in the status details) and returns the exit code.
 int report_rpc_error(const std::string& what, const grpc::Status& status);
 
 }  // namespace landslide::cli

@@ -1,7 +1,6 @@
 // landslide: the command-line client of landslided.
 // Data goes to stdout, messages to stderr; --json prints protobuf JSON. Exit codes in
-// connection.hpp (and docs/cli.md). Job commands (submit, watch, gauges, ...) arrive with the
-// job service.
+// connection.hpp (and docs/cli.md).
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
@@ -14,10 +13,9 @@ int main(int argc, char** argv) {
   app.add_flag("--json", global.json, "machine-readable output on stdout");
   app.require_subcommand(1);
   app.fallthrough();  // global options may follow the subcommand too
-  const landslide::cli::Runner runners[] = {
-      landslide::cli::add_validate_command(app, global),
-      landslide::cli::add_screen_command(app, global),
-  };
+  auto runners = landslide::cli::add_job_commands(app, global);
+  runners.push_back(landslide::cli::add_validate_command(app, global));
+  runners.push_back(landslide::cli::add_screen_command(app, global));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
