@@ -3,11 +3,19 @@
 # (speed vs error on V2 at 3 resolutions, throughput on the reference case with 1 and 2
 # threads, cost vs particle count at 4 sizes, memory per particle). Results land in
 # bench/results/ as JSON, Markdown and PNG, next to the previous figures.
-#   bash bench/run.sh            # everything (about 15 minutes on 2 cores)
+#   bash bench/run.sh            # the water benchmarks (about 15 minutes on 2 cores)
 #   bash bench/run.sh --quick    # smaller cases, for a smoke check
+#   bash bench/run.sh daemon     # only the job-service benchmarks (bench/daemon_bench.py: overhead
+#                                # against landslide-solve, a 200-job submit burst, 100 watchers;
+#                                # about 2 minutes); --quick works here too
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh > /dev/null
 cmake --preset release > /dev/null
 cmake --build --preset release
-/usr/bin/python3 bench/water_bench.py --solver build/release/solver/landslide-solve "$@"
+if [[ "${1:-}" == daemon ]]; then
+  shift
+  /usr/bin/python3 bench/daemon_bench.py --build-dir build/release "$@"
+else
+  /usr/bin/python3 bench/water_bench.py --solver build/release/solver/landslide-solve "$@"
+fi

@@ -4,10 +4,9 @@
 #
 # What the main job is today: the daemon validates every bundled scene (particles, time step,
 # cost) and screens the bundled fast subaerial slide with Heller & Hager (2010); then the
-# water solver runs the Martin & Moyce dam break with a progress bar and the job ends with its
-# probe results and a plot against the experiment. Until the job service lands (issue 5) the
-# run goes through landslide-solve; then this script submits it to the daemon and watches it,
-# and once soil-water coupling lands the job is the subaerial slide itself.
+# Martin & Moyce dam break is submitted to the daemon and watched with the progress bar, its
+# result downloaded (checksum verified), and the job ends with its probe summary and a plot
+# against the experiment. Once soil-water coupling lands the job is the subaerial slide.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -46,9 +45,12 @@ echo "Heller & Hager (2010) screening of scenes/fast_slide_subaerial.yaml" \
 echo
 out="$data/main_job"
 mkdir -p "$out"
-echo "Running scenes/dam_break_martin_moyce.yaml (water solver, 2 threads):" >&2
-"$bin/solver/landslide-solve" scenes/dam_break_martin_moyce.yaml --out "$out/dam_break_martin_moyce.h5" \
-    --threads 2 --summary-json "$out/dam_break_martin_moyce.summary.json"
+echo "Submitting scenes/dam_break_martin_moyce.yaml to landslided and watching it:" >&2
+cli="$bin/client/cli/landslide"
+job=$("$cli" submit scenes/dam_break_martin_moyce.yaml --label source=main-job)
+"$cli" watch "$job"
+"$cli" status "$job"
+"$cli" result "$job" -o "$out/dam_break_martin_moyce.h5"
 PYTHONPATH=client/python /usr/bin/python3 -m landslide_client "$out/dam_break_martin_moyce.h5" \
     -o "$out/dam_break_martin_moyce.png" --martin-moyce front \
     --reference-csv tests/data/martin_moyce_1952_surge_front.csv

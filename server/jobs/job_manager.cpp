@@ -161,6 +161,16 @@ JobManager::LiveJob& JobManager::live_job(const JobRecord& r) {
 
 void JobManager::start() {
   std::lock_guard lock(mutex_);
+  // A job deleted while running loses its directory when the run stops; a daemon killed in
+  // between leaves the directory without a record. Nothing else may live there.
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(options_.data_dir) / "jobs", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (is_job_id(name) && !store_.get(name)) {
+      spdlog::info("event=orphan_removed job={}", name);
+      remove_files(name);
+    }
+  }
   for (const JobRecord& r : store_.recover_interrupted(options_.max_attempts, now_us())) {
     if (r.state == JobState::Failed) {
       spdlog::warn("event=job_failed job={} attempt={} reason=\"{}\"", r.id, r.attempt, r.error);

@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "scenefile/scene_file.hpp"
@@ -356,6 +357,23 @@ TEST_F(JobManagerTest, ShutdownDrainsAndRestartResumesAsTheNextAttempt) {
   EXPECT_EQ(a.launch.attempt, 2);
   finish(a, RunEnd::Succeeded);
   EXPECT_EQ(jobs.get(ann_, id, false).attempt(), 2);
+}
+
+TEST_F(JobManagerTest, StartRemovesDirectoriesOfDeletedJobsOnly) {
+  auto store = open_store();
+  const auto orphan = dir_ / "jobs" / "j-0123456789abcdef";
+  const auto other = dir_ / "jobs" / "notes";
+  std::filesystem::create_directories(orphan);
+  std::filesystem::create_directories(other);
+  std::ofstream(orphan / "result.h5") << "x";
+  FakeExecutor exec(1);
+  JobManager jobs(options_, *store, exec);
+  const auto kept = jobs.submit(ann_, request_);
+  std::filesystem::create_directories(dir_ / "jobs" / kept.id());
+  jobs.start();
+  EXPECT_FALSE(std::filesystem::exists(orphan));
+  EXPECT_TRUE(std::filesystem::exists(other)) << "only job directories are the daemon's to remove";
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "jobs" / kept.id()));
 }
 
 TEST_F(JobManagerTest, CrashRecoveryRequeuesThenGivesUp) {

@@ -1,4 +1,6 @@
 """Reading and plotting a landslide result file (HDF5, layout in docs/API.md)."""
+import os
+
 import h5py
 import matplotlib
 
@@ -54,5 +56,90 @@ def plot_result(path, png, reference=None):
     fig.suptitle(f"{title}: {r['attrs'].get('status', '')}, {r['attrs'].get('particles', '')} particles")
     fig.tight_layout()
     fig.savefig(png, dpi=110)
+    plt.close(fig)
+    return png
+
+
+def _arrival_threshold(dx):
+    """The solver's threshold (solver/probes/probe_set.hpp): lattice noise is not an arrival."""
+    return 0.25 * dx if dx > 4e-3 else 1e-3
+
+
+def _summarise(t, eta, threshold):
+    """Max crest, min trough and arrival as the solver computes them (first departure of η from
+    its first finite value by more than `threshold`; −1 when there is none)."""
+    finite = np.isfinite(eta)
+    if not finite.any():
+        return {"max_crest": float("nan"), "min_trough": float("nan"), "arrival_time": -1.0}
+    e = eta[finite]
+    moved = np.nonzero(np.abs(e - e[0]) > threshold)[0]
+    return {"max_crest": float(e.max()), "min_trough": float(e.min()),
+            "arrival_time": float(t[finite][moved[0]]) if moved.size else -1.0}
+
+
+def _gauges_of_job(job, client):
+    """{name: (t, eta, attrs)} for a job of the service, attrs like a result file's."""
+    if client is None:
+        from .client import Client
+        client = Client()
+    j = client.get(job, include_scenario=True)
+    threshold = _arrival_threshold(j.estimate.dx) if j.estimate.dx > 0 else 1e-3
+    xs = {g.name: g.x for g in j.scenario.gauges}
+    out = {}
+    for name, (t, eta) in client.gauges(j).items():
+        attrs = {"units": "m", **_summarise(t, eta, threshold)}
+        if name in xs:
+            attrs["x"] = xs[name]
+        out[name] = (t, eta, attrs)
+    from .client import state_name
+    return out, "{} ({}): {}".format(j.name or j.id, j.id, state_name(j.state))
+
+
+def plot_gauges(job_or_file, png, client=None, *, names=None):
+    """Plots one subplot per wave gauge (η vs t) into `png`; returns the PNG path.
+
+    `job_or_file` is a result HDF5 path (read with `read_result`) or a job (id or
+    `landslide.v1.Job`) fetched through `client` (default: `Client()` from the environment).
+    Each title gives the gauge's position, max crest and arrival time (from the file's
+    attributes, or computed from the streamed samples as the solver does). `names` selects and
+    orders gauges.
+    """
+    is_file = isinstance(job_or_file, os.PathLike) or (
+        isinstance(job_or_file, str) and (os.path.exists(job_or_file) or not job_or_file.startswith("j-")))
+    if is_file:
+        r = read_result(job_or_file)
+        gauges = r["gauges"]
+        title = "{}: {}".format(r["attrs"].get("scenario_name", os.path.basename(os.fspath(job_or_file))),
+                                r["attrs"].get("status", ""))
+    else:
+        gauges, title = _gauges_of_job(job_or_file, client)
+    if names is not None:
+        missing = [n for n in names if n not in gauges]
+        if missing:
+            raise KeyError("no gauge named {} (there are: {})".format(", ".join(missing), ", ".join(gauges) or "none"))
+        gauges = {n: gauges[n] for n in names}
+    if not gauges:
+        raise ValueError("{} has no gauges to plot".format(job_or_file))
+    fig, axes = plt.subplots(len(gauges), 1, figsize=(8, 2.5 * len(gauges) + 0.5), squeeze=False, sharex=True)
+    for ax, (name, (t, eta, attrs)) in zip(axes[:, 0], gauges.items()):
+        ax.plot(t, eta, lw=1.2)
+        crest, arrival = attrs.get("max_crest"), attrs.get("arrival_time")
+        parts = ["gauge " + name]
+        if "x" in attrs:
+            parts.append("x = {:.3g} m".format(attrs["x"]))
+        if crest is not None:
+            parts.append("max crest {:+.4f} m".format(crest))
+        if arrival is not None:
+            parts.append("arrival {}".format("{:.3f} s".format(arrival) if arrival >= 0 else "none"))
+        ax.set_title(", ".join(parts), fontsize=9)
+        if arrival is not None and arrival >= 0:
+            ax.axvline(arrival, color="0.5", ls=":", lw=1)
+        ax.axhline(0.0, color="0.7", lw=0.6)
+        ax.set_ylabel("η (m)")
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("t (s)")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png, dpi=100)
     plt.close(fig)
     return png
