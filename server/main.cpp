@@ -150,7 +150,9 @@ int main(int argc, char** argv) {
     sigwait(&signals, &sig);
     spdlog::info("event=shutdown signal={}", sig);
     jobs.shutdown();  // checkpoint and requeue running jobs; open streams end UNAVAILABLE
-    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(10));
+    // Calls still in flight (a download) get 2 s; gRPC would otherwise also wait out idle
+    // client connections.
+    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
   });
   server->Wait();
   waiter.join();
