@@ -45,6 +45,7 @@ add_test(NAME cli.validate_json_override
 
 if(LANDSLIDE_BUILD_SERVER)
   add_subdirectory(service)
+  add_subdirectory(python_client)
 endif()
 
 # The scene reference is generated from the proto; a stale committed copy fails here.

@@ -4,11 +4,13 @@
 
 namespace landslide::server {
 
-void EventLog::append(v1::JobEvent event, bool terminal) {
+std::int64_t EventLog::append(v1::JobEvent event, bool terminal) {
+  std::int64_t seq = 0;
   {
     std::lock_guard lock(mutex_);
-    if (ended_) return;  // nothing follows a terminal event
-    event.set_seq(static_cast<std::int64_t>(events_.size()) + 1);
+    if (ended_) return 0;  // nothing follows a terminal event
+    seq = static_cast<std::int64_t>(events_.size()) + 1;
+    event.set_seq(seq);
     event.set_attempt(attempt_);
     event.set_job_id(job_id_);
     *event.mutable_time() = google::protobuf::util::TimeUtil::GetCurrentTime();
@@ -16,6 +18,7 @@ void EventLog::append(v1::JobEvent event, bool terminal) {
     ended_ = terminal;
   }
   changed_.notify_all();
+  return seq;
 }
 
 void EventLog::abort() {

@@ -20,8 +20,9 @@ class EventLog {
 
   int attempt() const { return attempt_; }
 
-  // Stamps the event (seq, attempt, time, job id) and appends it. `terminal` closes the log.
-  void append(v1::JobEvent event, bool terminal = false);
+  // Stamps the event (seq, attempt, time, job id) and appends it; returns its seq (0 when the
+  // log had already ended). `terminal` closes the log.
+  std::int64_t append(v1::JobEvent event, bool terminal = false);
   // The daemon is going away: waiters wake with Aborted.
   void abort();
 

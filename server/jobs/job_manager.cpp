@@ -301,23 +301,25 @@ void JobManager::attempt_done(const JobLaunch& launch, const JobOutcome& outcome
   live.control.reset();
   const std::int64_t now = now_us();
   switch (outcome.end) {
-    case RunEnd::Succeeded:
-      store_.finish(launch.job_id, JobState::Succeeded, "", outcome.result_path, outcome.result_bytes, now);
-      live.events->append(state_event(JobState::Succeeded, "completed"), true);
+    case RunEnd::Succeeded: {
+      const auto seq = live.events->append(state_event(JobState::Succeeded, "completed"), true);
+      store_.finish(launch.job_id, JobState::Succeeded, "", outcome.result_path, outcome.result_bytes, seq, now);
       spdlog::info("event=job_succeeded job={} result_bytes={}", launch.job_id, outcome.result_bytes);
       break;
+    }
     case RunEnd::Cancelled: {
       const std::string reason = "cancelled by " + live.cancelled_by;
-      store_.finish(launch.job_id, JobState::Cancelled, reason, outcome.result_path, outcome.result_bytes, now);
-      live.events->append(state_event(JobState::Cancelled, reason), true);
+      const auto seq = live.events->append(state_event(JobState::Cancelled, reason), true);
+      store_.finish(launch.job_id, JobState::Cancelled, reason, outcome.result_path, outcome.result_bytes, seq, now);
       spdlog::info("event=job_cancelled job={} by={}", launch.job_id, live.cancelled_by);
       break;
     }
-    case RunEnd::Failed:
-      store_.finish(launch.job_id, JobState::Failed, outcome.error, "", 0, now);
-      live.events->append(state_event(JobState::Failed, outcome.error), true);
+    case RunEnd::Failed: {
+      const auto seq = live.events->append(state_event(JobState::Failed, outcome.error), true);
+      store_.finish(launch.job_id, JobState::Failed, outcome.error, "", 0, seq, now);
       spdlog::warn("event=job_failed job={} attempt={} reason=\"{}\"", launch.job_id, launch.attempt, outcome.error);
       break;
+    }
     case RunEnd::Drained:
       store_.requeue_drained(launch.job_id);
       spdlog::info("event=job_drained job={} attempt={}", launch.job_id, launch.attempt);
@@ -381,8 +383,8 @@ v1::Job JobManager::cancel(const Caller& caller, const std::string& job_id) {
     live.control->stop.store(StopRequest::Cancel);
   } else {
     const std::string reason = "cancelled by " + caller.user + " while queued";
-    store_.finish(job_id, JobState::Cancelled, reason, "", 0, now_us());
-    live.events->append(state_event(JobState::Cancelled, reason), true);
+    const auto seq = live.events->append(state_event(JobState::Cancelled, reason), true);
+    store_.finish(job_id, JobState::Cancelled, reason, "", 0, seq, now_us());
     live.gauges->end();
   }
   spdlog::info("event=job_cancel job={} by={}", job_id, caller.user);
@@ -427,13 +429,16 @@ void JobManager::watch(const Caller& caller, const v1::WatchJobRequest& request,
     if (it != live_.end()) log = it->second.events;
   }
   if (!log) {
-    // Ended before this daemon started: its terminal state is all there is to tell.
+    // Ended before this daemon started: the events are gone, the terminal one is recorded.
+    // A watcher that has not seen it (stale attempt, or an earlier seq) gets it; one that has
+    // gets the end of the stream.
     v1::JobEvent e = state_event(r.state, r.error.empty() ? "completed" : r.error);
-    e.set_seq(1);
+    const std::int64_t seq = std::max<std::int64_t>(r.terminal_seq, 1);
+    e.set_seq(seq);
     e.set_attempt(r.attempt);
     e.set_job_id(r.id);
     *e.mutable_time() = stamp(r.finished_us ? r.finished_us : r.created_us);
-    if (request.after_seq() < 1 || request.attempt() != r.attempt) write(e);
+    if (request.attempt() != r.attempt || request.after_seq() < seq) write(e);
     return;
   }
   std::int64_t after = request.after_seq();

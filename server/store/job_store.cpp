@@ -43,12 +43,16 @@ constexpr const char* kMigrations[] = {
     R"sql(
     ALTER TABLE jobs ADD COLUMN interruptions INTEGER NOT NULL DEFAULT 0;
     )sql",
+    // 2 → 3: the terminal event's sequence number outlives the in-memory event log.
+    R"sql(
+    ALTER TABLE jobs ADD COLUMN terminal_seq INTEGER NOT NULL DEFAULT 0;
+    )sql",
 };
 static_assert(std::size(kMigrations) == JobStore::kSchemaVersion);
 
 constexpr const char* kColumns =
     "id, owner, request_id, name, state, attempt, interruptions, priority, created_us, started_us, finished_us, "
-    "scenario, estimate, progress, error, result_path, result_bytes";
+    "scenario, estimate, progress, error, result_path, result_bytes, terminal_seq";
 
 // A prepared statement with bound parameters; finalised on scope exit.
 class Statement {
@@ -122,6 +126,7 @@ JobRecord read_row(const Statement& s) {
   r.error = s.text(14);
   r.result_path = s.text(15);
   r.result_bytes = s.i64(16);
+  r.terminal_seq = s.i64(17);
   return r;
 }
 
@@ -346,12 +351,14 @@ void JobStore::update_progress(const std::string& id, const std::string& progres
 }
 
 void JobStore::finish(const std::string& id, JobState state, const std::string& error, const std::string& result_path,
-                      std::int64_t result_bytes, std::int64_t now_us) {
+                      std::int64_t result_bytes, std::int64_t terminal_seq, std::int64_t now_us) {
   std::lock_guard lock(mutex_);
   WriteTransaction tx(db_);
   Statement s(db_,
-              "UPDATE jobs SET state = ?, error = ?, result_path = ?, result_bytes = ?, finished_us = ? WHERE id = ?");
-  s.bind(static_cast<int>(state)).bind(error).bind(result_path).bind(result_bytes).bind(now_us).bind(id);
+              "UPDATE jobs SET state = ?, error = ?, result_path = ?, result_bytes = ?, terminal_seq = ?, "
+              "finished_us = ? WHERE id = ?");
+  s.bind(static_cast<int>(state)).bind(error).bind(result_path).bind(result_bytes).bind(terminal_seq).bind(now_us);
+  s.bind(id);
   s.run();
   tx.commit();
 }

@@ -35,6 +35,7 @@ struct JobRecord {
   std::string error;     // FAILED: the reason; CANCELLED: who cancelled
   std::string result_path;
   std::int64_t result_bytes = 0;
+  std::int64_t terminal_seq = 0;  // seq of the terminal event in its attempt (0: none was sent)
 };
 
 struct ListQuery {
@@ -53,7 +54,7 @@ class StoreError : public std::runtime_error {
 
 class JobStore {
  public:
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
 
   // Opens (creating if needed) and migrates the database. Throws StoreError.
   explicit JobStore(const std::string& path);
@@ -77,9 +78,10 @@ class JobStore {
   // QUEUED → RUNNING; sets `started` on the first run. False when the job is not QUEUED.
   bool mark_running(const std::string& id, std::int64_t now_us);
   void update_progress(const std::string& id, const std::string& progress);
-  // → a terminal state, with the reason and the result file (may be empty).
+  // → a terminal state, with the reason, the result file (may be empty) and the sequence
+  // number of the terminal event, so a restarted daemon can still answer a resuming watcher.
   void finish(const std::string& id, JobState state, const std::string& error, const std::string& result_path,
-              std::int64_t result_bytes, std::int64_t now_us);
+              std::int64_t result_bytes, std::int64_t terminal_seq, std::int64_t now_us);
   // RUNNING → QUEUED for a drained job (SIGTERM): it resumes, as attempt + 1, on the next start.
   void requeue_drained(const std::string& id);
   // At start-up: every RUNNING job was cut off by a crash. Requeues it with attempt + 1 and

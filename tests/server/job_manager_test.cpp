@@ -359,6 +359,46 @@ TEST_F(JobManagerTest, ShutdownDrainsAndRestartResumesAsTheNextAttempt) {
   EXPECT_EQ(jobs.get(ann_, id, false).attempt(), 2);
 }
 
+TEST_F(JobManagerTest, AfterARestartAnEndedJobStillAnswersAResumingWatcher) {
+  std::string id;
+  {
+    auto store = open_store();
+    FakeExecutor exec(1);
+    JobManager jobs(options_, *store, exec);
+    jobs.start();
+    id = jobs.submit(ann_, request_).id();
+    auto a = exec.take();
+    a.sink->on_event(id, progress_event(0.1));
+    finish(a, RunEnd::Succeeded);  // QUEUED, RUNNING, progress, SUCCEEDED: seq 4
+  }
+  auto store = open_store();
+  FakeExecutor exec(1);
+  JobManager jobs(options_, *store, exec);
+  jobs.start();
+  auto events_after = [&](std::int64_t after, int attempt) {
+    v1::WatchJobRequest r;
+    r.set_job_id(id);
+    r.set_after_seq(after);
+    r.set_attempt(attempt);
+    std::vector<v1::JobEvent> out;
+    jobs.watch(
+        ann_, r,
+        [&](const v1::JobEvent& e) {
+          out.push_back(e);
+          return true;
+        },
+        [] { return false; });
+    return out;
+  };
+  for (const auto& [after, attempt] : std::vector<std::pair<int, int>>{{0, 0}, {2, 1}, {3, 1}, {9, 7}}) {
+    const auto got = events_after(after, attempt);
+    ASSERT_EQ(got.size(), 1u) << "after " << after << " attempt " << attempt;
+    EXPECT_EQ(got[0].seq(), 4);
+    EXPECT_EQ(got[0].state_change().state(), v1::JOB_STATE_SUCCEEDED);
+  }
+  EXPECT_TRUE(events_after(4, 1).empty()) << "the watcher had seen the end";
+}
+
 TEST_F(JobManagerTest, StartRemovesDirectoriesOfDeletedJobsOnly) {
   auto store = open_store();
   const auto orphan = dir_ / "jobs" / "j-0123456789abcdef";

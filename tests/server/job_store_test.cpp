@@ -69,12 +69,13 @@ TEST_F(JobStoreTest, MigratesAVersionOneDatabaseKeepingItsJobs) {
     sqlite3_close(raw);
   }
   JobStore store(db());
-  EXPECT_EQ(store.schema_version(), 2);
+  EXPECT_EQ(store.schema_version(), JobStore::kSchemaVersion);
   const auto r = store.get("j-0000000000000001");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->owner, "ann");
   EXPECT_EQ(r->state, JobState::Running);
   EXPECT_EQ(r->interruptions, 0);
+  EXPECT_EQ(r->terminal_seq, 0);
 }
 
 TEST_F(JobStoreTest, RefusesADatabaseFromANewerDaemon) {
@@ -148,13 +149,14 @@ TEST_F(JobStoreTest, QueueOrderIsPriorityThenAge) {
   EXPECT_FALSE(store.mark_running("j-0000000000000002", 31)) << "a job starts once";
   EXPECT_EQ(store.next_queued()->id, "j-0000000000000003");
   EXPECT_EQ(store.active_count("ann"), 3);
-  store.finish("j-0000000000000002", JobState::Succeeded, "", "/r.h5", 1234, 40);
+  store.finish("j-0000000000000002", JobState::Succeeded, "", "/r.h5", 1234, 17, 40);
   EXPECT_EQ(store.active_count("ann"), 2);
   EXPECT_EQ(store.result_bytes_total("ann"), 1234);
   const auto done = store.get("j-0000000000000002");
   EXPECT_EQ(done->started_us, 30);
   EXPECT_EQ(done->finished_us, 40);
   EXPECT_EQ(done->result_path, "/r.h5");
+  EXPECT_EQ(done->terminal_seq, 17);
 }
 
 TEST_F(JobStoreTest, RecoveryRequeuesInterruptedJobsUntilTheirAttemptsAreUsed) {
