@@ -4,13 +4,11 @@
 
 namespace landslide::server {
 
-std::int64_t EventLog::append(v1::JobEvent event, bool terminal) {
-  std::int64_t seq = 0;
+void EventLog::append(v1::JobEvent event, bool terminal) {
   {
     std::lock_guard lock(mutex_);
-    if (ended_) return 0;  // nothing follows a terminal event
-    seq = static_cast<std::int64_t>(events_.size()) + 1;
-    event.set_seq(seq);
+    if (ended_) return;  // nothing follows a terminal event
+    event.set_seq(static_cast<std::int64_t>(events_.size()) + 1);
     event.set_attempt(attempt_);
     event.set_job_id(job_id_);
     *event.mutable_time() = google::protobuf::util::TimeUtil::GetCurrentTime();
@@ -18,7 +16,11 @@ std::int64_t EventLog::append(v1::JobEvent event, bool terminal) {
     ended_ = terminal;
   }
   changed_.notify_all();
-  return seq;
+}
+
+std::int64_t EventLog::next_seq() {
+  std::lock_guard lock(mutex_);
+  return static_cast<std::int64_t>(events_.size()) + 1;
 }
 
 void EventLog::abort() {

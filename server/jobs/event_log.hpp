@@ -20,9 +20,11 @@ class EventLog {
 
   int attempt() const { return attempt_; }
 
-  // Stamps the event (seq, attempt, time, job id) and appends it; returns its seq (0 when the
-  // log had already ended). `terminal` closes the log.
-  std::int64_t append(v1::JobEvent event, bool terminal = false);
+  // Stamps the event (seq, attempt, time, job id) and appends it. `terminal` closes the log.
+  void append(v1::JobEvent event, bool terminal = false);
+  // The seq the next event will get. The store records a terminal event's seq before the
+  // event is appended, so a watcher that sees it finds the job's record already final.
+  std::int64_t next_seq();
   // The daemon is going away: waiters wake with Aborted.
   void abort();
 

@@ -302,21 +302,26 @@ void JobManager::attempt_done(const JobLaunch& launch, const JobOutcome& outcome
   const std::int64_t now = now_us();
   switch (outcome.end) {
     case RunEnd::Succeeded: {
-      const auto seq = live.events->append(state_event(JobState::Succeeded, "completed"), true);
-      store_.finish(launch.job_id, JobState::Succeeded, "", outcome.result_path, outcome.result_bytes, seq, now);
+      // The record is final before the terminal event is visible: a watcher that reads it
+      // and asks GetJob must see SUCCEEDED. (The attempt's thread is done: no event can come
+      // between next_seq and append.)
+      store_.finish(launch.job_id, JobState::Succeeded, "", outcome.result_path, outcome.result_bytes,
+                    live.events->next_seq(), now);
+      live.events->append(state_event(JobState::Succeeded, "completed"), true);
       spdlog::info("event=job_succeeded job={} result_bytes={}", launch.job_id, outcome.result_bytes);
       break;
     }
     case RunEnd::Cancelled: {
       const std::string reason = "cancelled by " + live.cancelled_by;
-      const auto seq = live.events->append(state_event(JobState::Cancelled, reason), true);
-      store_.finish(launch.job_id, JobState::Cancelled, reason, outcome.result_path, outcome.result_bytes, seq, now);
+      store_.finish(launch.job_id, JobState::Cancelled, reason, outcome.result_path, outcome.result_bytes,
+                    live.events->next_seq(), now);
+      live.events->append(state_event(JobState::Cancelled, reason), true);
       spdlog::info("event=job_cancelled job={} by={}", launch.job_id, live.cancelled_by);
       break;
     }
     case RunEnd::Failed: {
-      const auto seq = live.events->append(state_event(JobState::Failed, outcome.error), true);
-      store_.finish(launch.job_id, JobState::Failed, outcome.error, "", 0, seq, now);
+      store_.finish(launch.job_id, JobState::Failed, outcome.error, "", 0, live.events->next_seq(), now);
+      live.events->append(state_event(JobState::Failed, outcome.error), true);
       spdlog::warn("event=job_failed job={} attempt={} reason=\"{}\"", launch.job_id, launch.attempt, outcome.error);
       break;
     }
@@ -383,8 +388,8 @@ v1::Job JobManager::cancel(const Caller& caller, const std::string& job_id) {
     live.control->stop.store(StopRequest::Cancel);
   } else {
     const std::string reason = "cancelled by " + caller.user + " while queued";
-    const auto seq = live.events->append(state_event(JobState::Cancelled, reason), true);
-    store_.finish(job_id, JobState::Cancelled, reason, "", 0, seq, now_us());
+    store_.finish(job_id, JobState::Cancelled, reason, "", 0, live.events->next_seq(), now_us());
+    live.events->append(state_event(JobState::Cancelled, reason), true);
     live.gauges->end();
   }
   spdlog::info("event=job_cancel job={} by={}", job_id, caller.user);
