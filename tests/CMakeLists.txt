@@ -58,6 +58,7 @@ if(LANDSLIDE_BUILD_SERVER)
     server/job_store_test.cpp
     server/job_manager_test.cpp
     server/daemon_config_test.cpp
+    server/job_runner_test.cpp
   )
   target_link_libraries(landslide_server_tests PRIVATE landslide_jobs GTest::gtest_main landslide_warnings)
   target_compile_definitions(landslide_server_tests PRIVATE LANDSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

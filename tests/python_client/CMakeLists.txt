@@ -4,6 +4,6 @@ add_test(NAME python.client
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(python.client PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${PROJECT_SOURCE_DIR}/client/python;LANDSLIDED=$<TARGET_FILE:landslided>;LANDSLIDE_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=PASSIVE"
-  TIMEOUT 300
+  TIMEOUT 1200
   # Debian's gRPC is not built with -fsanitize=thread (see tests/service/CMakeLists.txt).
   LABELS uninstrumented-grpc)

@@ -203,6 +203,30 @@ TEST_F(JobManagerTest, IdempotentSubmitAndQuota) {
   jobs.shutdown();
 }
 
+TEST_F(JobManagerTest, ResultQuotaRefusesNewJobsOnceUsed) {
+  options_.result_quota_bytes = 1000;
+  auto store = open_store();
+  FakeExecutor exec(1);
+  JobManager jobs(options_, *store, exec);
+  jobs.start();
+  jobs.submit(ann_, request_);
+  auto a = exec.take();
+  JobOutcome o;
+  o.end = RunEnd::Succeeded;
+  o.result_path = (dir_ / "r.h5").string();
+  o.result_bytes = 1500;
+  a.done(a.launch, o);
+  try {
+    jobs.submit(ann_, request_);
+    FAIL() << "over the result quota";
+  } catch (const ApiError& e) {
+    EXPECT_EQ(e.code, ErrorCode::ResourceExhausted);
+    EXPECT_NE(std::string(e.what()).find("limits.result_quota_bytes"), std::string::npos) << e.what();
+  }
+  jobs.submit(bob_, request_);  // quotas are per user
+  exec.take();
+}
+
 TEST_F(JobManagerTest, CancelQueuedAndRunning) {
   auto store = open_store();
   FakeExecutor exec(1);

@@ -1,0 +1,50 @@
+// The job runner's refusals: what a person reads when a job cannot run or cannot write.
+#include "jobs/job_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scenefile/scene_file.hpp"
+
+namespace landslide::server {
+namespace {
+
+class NullSink final : public JobSink {
+ public:
+  void on_event(const std::string&, v1::JobEvent) override {}
+  void on_progress(const std::string&, const v1::JobProgress&) override {}
+  void on_gauges(const std::string&, const std::vector<probes::Series>&, bool) override {}
+};
+
+JobLaunch launch_of(const std::string& scene_path, const std::string& job_dir) {
+  const auto loaded = scenefile::load_scene_file(scene_path);
+  EXPECT_TRUE(loaded.ok());
+  JobLaunch l;
+  l.job_id = "j-0000000000000001";
+  loaded.scenario.SerializeToString(&l.scenario);
+  l.job_dir = job_dir;
+  l.control = std::make_shared<RunControl>();
+  return l;
+}
+
+TEST(JobRunner, AnUnwritableJobDirectoryFailsTheJobWithThePath) {
+  // A directory cannot be made under a regular file, not even by root.
+  const auto l = launch_of(std::string(LANDSLIDE_SOURCE_DIR) + "/tests/scenes/solitary_coarse.yaml",
+                           std::string(LANDSLIDE_SOURCE_DIR) + "/README.md/jobs/j-0000000000000001");
+  NullSink sink;
+  const auto out = run_job(l, sink);
+  EXPECT_EQ(out.end, RunEnd::Failed);
+  EXPECT_NE(out.error.find("cannot create the job directory"), std::string::npos) << out.error;
+  EXPECT_NE(out.error.find("README.md/jobs"), std::string::npos) << out.error;
+}
+
+TEST(JobRunner, ACorruptRecordFailsTheJobInsteadOfTheDaemon) {
+  JobLaunch l = launch_of(std::string(LANDSLIDE_SOURCE_DIR) + "/tests/scenes/solitary_coarse.yaml", "/nonexistent");
+  l.scenario = "\xff\xff\xff";
+  NullSink sink;
+  const auto out = run_job(l, sink);
+  EXPECT_EQ(out.end, RunEnd::Failed);
+  EXPECT_NE(out.error.find("corrupt job record"), std::string::npos) << out.error;
+}
+
+}  // namespace
+}  // namespace landslide::server
