@@ -179,8 +179,12 @@ void check_probes(Checker& c, GeometryChecker& g, const Scene& s, const Limits& 
     if (c.finite(path + ".x", gauge.x)) {
       if (s.water.regions.empty()) {
         c.error(path + ".x", "a wave gauge needs water, and the scene has none");
+      } else if (s.domain && !(gauge.x >= s.domain->min.x() && gauge.x <= s.domain->max.x())) {
+        c.error(path + ".x", "gauge at x = " + format_number(gauge.x) + " m is outside the domain");
       } else if (!water_covers_x(s, gauge.x)) {
-        c.error(path + ".x", "gauge at x = " + format_number(gauge.x) + " m is outside the water");
+        // Legitimate on a shore (run-up) or a dry floor (dam-break surge): η is NaN while dry.
+        c.warning(path + ".x", "gauge at x = " + format_number(gauge.x) +
+                                   " m is over dry ground at t = 0: it reads NaN until water arrives");
       }
     }
     if (s.dimension == 2 && gauge.z != 0.0) c.error(path + ".z", "must be 0 in a 2D scene");

@@ -75,7 +75,7 @@ case("solitary_too_high", "water.solitary_wave.amplitude", "a solitary wave with
      setp("water", "solitary_wave", value={"amplitude": 0.4, "crest_x": 1.2}))
 case("nothing_to_simulate", "water.regions", "no water and no slide",
      lambda s: (s.pop("slides"), s.pop("water"), s.pop("gauges"), s.pop("probes")))
-case("gauge_outside_water", "gauges[0].x", "a gauge over dry ground", setp("gauges", 0, "x", value=0.3))
+case("gauge_outside_domain", "gauges[0].x", "a gauge beyond the domain", setp("gauges", 0, "x", value=2.5))
 case("gauge_duplicate_name", "gauges[1].name", "two gauges named g1",
      lambda s: s["gauges"].append({"name": "g1", "x": 1.7}))
 case("probe_no_kind", "probes[0].kind", "a probe without a kind", lambda s: s["probes"][0].pop("kind"))

@@ -91,7 +91,7 @@ TEST(Validation, EveryInvalidSceneIsRejectedWithItsFieldPath) {
 TEST(Validation, ReportsEveryProblemAtOnce) {
   const auto s = load(source("tests/scenes/base_valid.yaml"),
                       {"resolution.dx=-1", "run.end_time=0", "slides[0].drucker_prager.poisson_ratio=0.7",
-                       "gauges[0].x=0.1"});
+                       "gauges[0].x=-0.1"});
   const auto paths = error_paths(scene::validate(s));
   for (const char* p : {"resolution.dx", "run.end_time", "slides[0].drucker_prager.poisson_ratio", "gauges[0].x"}) {
     EXPECT_NE(std::find(paths.begin(), paths.end(), p), paths.end()) << p;
@@ -105,6 +105,17 @@ TEST(Validation, DilatancyAboveFrictionIsAWarningOnly) {
   ASSERT_EQ(report.issues.size(), 1u);
   EXPECT_EQ(report.issues[0].severity, scene::Severity::Warning);
   EXPECT_EQ(report.issues[0].field_path, "slides[0].drucker_prager.dilatancy_deg");
+}
+
+TEST(Validation, AGaugeOverDryGroundIsAWarningOutsideTheDomainAnError) {
+  // Shore (run-up) and dry-floor gauges are legitimate: they read NaN until water arrives.
+  auto report = scene::validate(load(source("tests/scenes/base_valid.yaml"), {"gauges[0].x=0.5"}));
+  EXPECT_TRUE(report.valid());
+  ASSERT_EQ(report.issues.size(), 1u);
+  EXPECT_EQ(report.issues[0].severity, scene::Severity::Warning);
+  EXPECT_EQ(report.issues[0].field_path, "gauges[0].x");
+  report = scene::validate(load(source("tests/scenes/base_valid.yaml"), {"gauges[0].x=2.5"}));
+  EXPECT_EQ(error_paths(report), std::vector<std::string>{"gauges[0].x"});
 }
 
 TEST(Validation, NaNVertexIsNamed) {

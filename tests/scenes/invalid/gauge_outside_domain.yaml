@@ -1,4 +1,4 @@
-# Invalid scene: a gauge over dry ground.
+# Invalid scene: a gauge beyond the domain.
 # expect: gauges[0].x
 name: invalid_case
 dimension: 2
@@ -32,7 +32,7 @@ slides:
   drucker_prager: {density: 2000, youngs_modulus: 5000000.0, poisson_ratio: 0.3, friction_deg: 30, cohesion: 0,
     dilatancy_deg: 0}
 gauges:
-- {name: g1, x: 0.3}
+- {name: g1, x: 2.5}
 probes:
 - {name: front, kind: PROBE_KIND_SLIDE_FRONT}
 run: {end_time: 1.0}
