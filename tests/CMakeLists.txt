@@ -4,6 +4,7 @@ add_executable(landslide_unit_tests
   unit/geometry_test.cpp
   unit/heller_hager_test.cpp
   unit/particle_layout_test.cpp
+  unit/particle_store_test.cpp
   unit/scene_file_test.cpp
   unit/validation_test.cpp
   unit/water_physics_test.cpp

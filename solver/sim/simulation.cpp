@@ -57,8 +57,7 @@ Simulation<D>::Simulation(Config<D> config, const InitialParticles<D>& init)
     : config_(std::move(config)),
       eos_(config_.water.rho0, config_.water.c0 > 0 ? config_.water.c0 : 1.0),
       store_(init.size()),
-      grid_(config_.grid_lo, config_.grid_hi, 2.0 * config_.h, init.size()),
-      order_(init.size(), 0) {
+      grid_(config_.grid_lo, config_.grid_hi, 2.0 * config_.h, init.size()) {
   Vec<D>* x = store_.vec(Field::Position);
   Vec<D>* v = store_.vec(Field::Velocity);
   double* rho = store_.f64(Field::Density);
@@ -246,8 +245,7 @@ std::optional<Diagnostic> Simulation<D>::step() {
 
   if (config_.sort_interval > 0 && step_ % config_.sort_interval == 0) {
     // Storage follows the cell order of the last build, so neighbours sit close in memory.
-    std::copy(grid_.sorted().begin(), grid_.sorted().end(), order_.begin());
-    store_.permute(order_);
+    store_.permute(grid_.sorted());
   }
   return check_and_choose_dt();
 }

@@ -54,7 +54,6 @@ class Simulation {
   physics::TaitEos eos_;
   sph::ParticleStore<D> store_;
   sph::CellGrid<D> grid_;
-  std::vector<std::int32_t> order_;
   std::size_t fluid_count_ = 0;
   double time_ = 0.0, dt_ = 0.0;
   std::int64_t step_ = 0;

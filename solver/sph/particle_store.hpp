@@ -1,6 +1,8 @@
 #pragma once
 // Structure-of-arrays particle storage, laid out by the field table (particle_fields.hpp).
 // Capacity is fixed at construction: nothing here allocates once a run has started.
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -17,13 +19,13 @@ class ParticleStore {
       auto& buf = data_[static_cast<std::size_t>(s.field)];
       buf.assign(n * components(s) * scalar_bytes(s.type), std::uint8_t{0});
     }
-    scratch_.assign(n * max_field_bytes_per_particle(), std::uint8_t{0});
+    moved_.assign((n + 63) / 64, 0);
   }
 
   std::size_t size() const { return n_; }
 
-  static int components(const FieldSpec& s) { return s.components == 0 ? D : s.components; }
-  static std::size_t bytes_per_particle(const FieldSpec& s) {
+  static constexpr int components(const FieldSpec& s) { return s.components == 0 ? D : s.components; }
+  static constexpr std::size_t bytes_per_particle(const FieldSpec& s) {
     return static_cast<std::size_t>(components(s)) * scalar_bytes(s.type);
   }
 
@@ -39,33 +41,60 @@ class ParticleStore {
   std::uint8_t* raw(Field f) { return data_[static_cast<std::size_t>(f)].data(); }
   const std::uint8_t* raw(Field f) const { return data_[static_cast<std::size_t>(f)].data(); }
 
-  // Reorders every field so that new particle k is old particle order[k].
+  // Reorders every field so that new particle k is old particle order[k] (a permutation).
+  // In place, cycle by cycle, with one particle's worth of every field held aside: no
+  // scratch arrays, so reordering costs n/8 bytes instead of a row of the widest field.
   void permute(const std::vector<std::int32_t>& order) {
-    for (const FieldSpec& s : kFieldTable) {
-      const std::size_t b = bytes_per_particle(s);
-      std::uint8_t* src = raw(s.field);
-      for (std::size_t k = 0; k < n_; ++k) std::memcpy(&scratch_[k * b], &src[static_cast<std::size_t>(order[k]) * b], b);
-      std::memcpy(src, scratch_.data(), n_ * b);
+    std::fill(moved_.begin(), moved_.end(), 0);
+    std::array<std::uint8_t, kMaxParticleBytes> held{};
+    auto move = [&](std::size_t to, std::size_t from) {
+      for (const FieldSpec& s : kFieldTable) {
+        const std::size_t b = bytes_per_particle(s);
+        std::uint8_t* data = raw(s.field);
+        std::memcpy(&data[to * b], &data[from * b], b);
+      }
+    };
+    for (std::size_t start = 0; start < n_; ++start) {
+      if (is_moved(start) || static_cast<std::size_t>(order[start]) == start) continue;
+      std::size_t offset = 0;
+      for (const FieldSpec& s : kFieldTable) {
+        const std::size_t b = bytes_per_particle(s);
+        std::memcpy(&held[offset], &raw(s.field)[start * b], b);
+        offset += b;
+      }
+      std::size_t k = start;
+      for (;;) {
+        const auto next = static_cast<std::size_t>(order[k]);
+        mark_moved(k);
+        if (next == start) break;
+        move(k, next);
+        k = next;
+      }
+      offset = 0;
+      for (const FieldSpec& s : kFieldTable) {
+        const std::size_t b = bytes_per_particle(s);
+        std::memcpy(&raw(s.field)[k * b], &held[offset], b);
+        offset += b;
+      }
     }
   }
 
-  // Resident bytes per particle, scratch included (the memory target counts it).
-  static std::size_t total_bytes_per_particle() {
-    std::size_t b = max_field_bytes_per_particle();
+  // Resident bytes per particle (the memory target counts every byte the store holds).
+  static constexpr std::size_t total_bytes_per_particle() {
+    std::size_t b = 0;
     for (const FieldSpec& s : kFieldTable) b += bytes_per_particle(s);
     return b;
   }
 
  private:
-  static std::size_t max_field_bytes_per_particle() {
-    std::size_t m = 0;
-    for (const FieldSpec& s : kFieldTable) m = std::max(m, bytes_per_particle(s));
-    return m;
-  }
+  static constexpr std::size_t kMaxParticleBytes = 256;
+  static_assert(total_bytes_per_particle() <= kMaxParticleBytes);
+  bool is_moved(std::size_t i) const { return (moved_[i / 64] >> (i % 64)) & 1u; }
+  void mark_moved(std::size_t i) { moved_[i / 64] |= std::uint64_t{1} << (i % 64); }
 
   std::size_t n_;
   std::array<std::vector<std::uint8_t>, kFieldCount> data_;
-  std::vector<std::uint8_t> scratch_;
+  std::vector<std::uint64_t> moved_;  // one bit per particle, for permute
 };
 
 }  // namespace landslide::sph
