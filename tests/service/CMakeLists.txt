@@ -4,6 +4,17 @@ add_test(NAME python.service
 set_tests_properties(python.service PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LANDSLIDED=$<TARGET_FILE:landslided>;LANDSLIDE_CLI=$<TARGET_FILE:landslide>;LANDSLIDE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   TIMEOUT 1200
-  # Debian's gRPC is not built with -fsanitize=thread: under the tsan preset its inlined header
-  # code races against its own (invisible) locks. TSan covers our concurrency in unit tests.
+  # Debian's gRPC is not built with -fsanitize=thread, and the whole suite's solver jobs are
+  # too slow under TSan: the tsan preset runs python.daemon_concurrency (below) instead, and
+  # TSan covers the job manager's concurrency in unit tests.
   LABELS uninstrumented-grpc)
+
+# The racing-clients test alone, in every preset: against the tsan build it is the daemon's
+# own data-race check with real gRPC traffic (tiny jobs, so the TSan solver stays fast).
+add_test(NAME python.daemon_concurrency
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_daemon_concurrency.py)
+set_tests_properties(python.daemon_concurrency PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LANDSLIDED=$<TARGET_FILE:landslided>;LANDSLIDE_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=PASSIVE"
+  TIMEOUT 600
+  LABELS daemon)
