@@ -13,12 +13,6 @@
 
 namespace landslide::server {
 
-struct GaugeColumn {
-  std::string name;
-  double interval = 0.0;
-  std::vector<double> t, eta;
-};
-
 class GaugeLog {
  public:
   // Replaces everything with the wave gauges among `series` (a run's start, or a resume
@@ -43,6 +37,11 @@ class GaugeLog {
             std::vector<double>& eta) const;
 
  private:
+  struct GaugeColumn {
+    std::string name;
+    double interval = 0.0;
+    std::vector<double> t, eta;
+  };
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<GaugeColumn> gauges_;

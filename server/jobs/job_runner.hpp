@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "jobs/gauge_log.hpp"
 #include "landslide/v1/service.pb.h"
+#include "probes/probe_set.hpp"
 
 namespace landslide::server {
 
