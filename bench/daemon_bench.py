@@ -189,6 +189,13 @@ def seconds_between(a, b):
     return (b.ToNanoseconds() - a.ToNanoseconds()) / 1e9
 
 
+def process_cpu_seconds(pid):
+    """utime + stime of a process, from /proc (Linux)."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def run_job(d, scenario, timeout, watchers=0):
     """Submit one job and watch it to the end; with watchers, that many extra WatchJob streams
     (each on its own channel, connected before the submit) consume every event alongside."""
@@ -219,6 +226,8 @@ def run_job(d, scenario, timeout, watchers=0):
             t.start()
             threads.append(t)
         t0 = time.perf_counter()
+        # Where the CPU goes (on 2 cores the watchers' client process competes with the job).
+        cpu0 = (process_cpu_seconds(d.proc.pid), sum(os.times()[:2]))
         job = d.stub.SubmitJob(service_pb2.SubmitJobRequest(scenario=scenario, labels={"bench": "daemon"}),
                                timeout=60)
         submit_s = time.perf_counter() - t0
@@ -226,6 +235,8 @@ def run_job(d, scenario, timeout, watchers=0):
         go.set()
         terminal, progress, count = watch_to_end(d.stub, job.id, timeout)
         wall = time.perf_counter() - t0
+        daemon_cpu = process_cpu_seconds(d.proc.pid) - cpu0[0]
+        client_cpu = sum(os.times()[:2]) - cpu0[1]
         if terminal is None:
             raise RuntimeError(f"job {job.id}: WatchJob ended without a terminal event")
         if terminal.state_change.state != service_pb2.JOB_STATE_SUCCEEDED:
@@ -247,7 +258,8 @@ def run_job(d, scenario, timeout, watchers=0):
          "progress_wall_seconds": progress.wall_seconds if progress else None,
          "progress_step": progress.step if progress else None,
          "queue_seconds": seconds_between(final.created, final.started),
-         "run_seconds": seconds_between(final.started, final.finished), "particles": particles}
+         "run_seconds": seconds_between(final.started, final.finished), "particles": particles,
+         "daemon_cpu_seconds": daemon_cpu, "client_cpu_seconds": client_cpu}
     # The same rate from the last progress event's own counters, in case the reported figure is
     # instantaneous rather than the attempt's average.
     if progress and particles and progress.wall_seconds > 0:
@@ -501,12 +513,12 @@ def write_markdown(r, prev):
              row("landslide-solve M particle-steps/s", ["overhead", "solve", "particle_steps_per_second_max"], 1e6),
              row("daemon job M particle-steps/s", ["overhead", "daemon", "particle_steps_per_second_max"], 1e6),
              row("job / solve particle-steps/s", ["overhead", "particle_steps_per_second_ratio"], digits=3), ""]
-    lines += ["| run | daemon wall (s) | submit (ms) | queued (s) | running (s) | events | M p-steps/s |",
-              "|---|---|---|---|---|---|---|"]
+    lines += ["| run | daemon wall (s) | submit (ms) | queued (s) | running (s) | events | M p-steps/s | daemon CPU (s) |",
+              "|---|---|---|---|---|---|---|---|"]
     for i, x in enumerate(o["daemon"]["runs"]):
         lines.append(f"| {i + 1} | {x['wall_seconds']:.2f} | {1e3 * x['submit_seconds']:.1f} | "
                      f"{fmt(x['queue_seconds'], 1, 3)} | {fmt(x['run_seconds'])} | {x['events']} | "
-                     f"{fmt(x['particle_steps_per_second'], 1e6)} |")
+                     f"{fmt(x['particle_steps_per_second'], 1e6)} | {fmt(x.get('daemon_cpu_seconds'))} |")
     lines += ["", f"## Submit latency: {b['jobs']} concurrent SubmitJob calls from {b['client_threads']} threads", "",
               "Tiny scene (the same, t = 0.01 s), `workers: 1`, `max_active_jobs_per_user` above the burst; "
               "one client channel. All jobs cancelled afterwards.", "",
@@ -532,7 +544,8 @@ def write_markdown(r, prev):
     for i, x in enumerate(w["runs"]):
         lines.append(f"| run {i + 1} | {x['watchers_complete']}/{x['watchers']} watchers saw the end, "
                      f"{x['watcher_events_min']}–{x['watcher_events_max']} events each, all attached after "
-                     f"{fmt(x['watchers_attached_seconds'], 1, 2)} s"
+                     f"{fmt(x['watchers_attached_seconds'], 1, 2)} s; CPU s daemon {fmt(x['daemon_cpu_seconds'])}, "
+                     f"watcher clients {fmt(x['client_cpu_seconds'])}, wall {fmt(x['wall_seconds'])}"
                      + (f", errors {', '.join(x['watcher_errors'])}" if x["watcher_errors"] else "") + " |")
     bad = {k: v for k, v in r["daemon_exit_status"].items() if v != 0}
     if bad:

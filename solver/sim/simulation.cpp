@@ -57,7 +57,8 @@ Simulation<D>::Simulation(Config<D> config, const InitialParticles<D>& init)
     : config_(std::move(config)),
       eos_(config_.water.rho0, config_.water.c0 > 0 ? config_.water.c0 : 1.0),
       store_(init.size()),
-      grid_(config_.grid_lo, config_.grid_hi, 2.0 * config_.h, init.size()) {
+      // Cells of h searched two deep: 5x5 cells hold fewer non-neighbours than 3x3 of 2h.
+      grid_(config_.grid_lo, config_.grid_hi, config_.h, init.size(), 2) {
   Vec<D>* x = store_.vec(Field::Position);
   Vec<D>* v = store_.vec(Field::Velocity);
   double* rho = store_.f64(Field::Density);

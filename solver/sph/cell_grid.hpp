@@ -3,6 +3,7 @@
 // step a counting sort lists particle indices by cell, and interaction loops walk the 3^D
 // neighbouring cells' index ranges (no stored neighbour lists). In 2D the three cells of a
 // row are consecutive in the sorted list, so each row is one contiguous range.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -14,7 +15,9 @@ namespace landslide::sph {
 template <int D>
 class CellGrid {
  public:
-  CellGrid(const Vec<D>& lo, const Vec<D>& hi, double cell_size, std::size_t particles) : lo_(lo), size_(cell_size) {
+  // `span`: cells searched on each side, so that span · cell_size ≥ the kernel support.
+  CellGrid(const Vec<D>& lo, const Vec<D>& hi, double cell_size, std::size_t particles, int span = 1)
+      : lo_(lo), size_(cell_size), span_(span) {
     inv_size_ = 1.0 / cell_size;
     std::size_t total = 1;
     for (int a = 0; a < D; ++a) {
@@ -24,7 +27,6 @@ class CellGrid {
     // One extra bucket past the last cell parks particles outside the grid; neighbour
     // loops never visit it.
     start_.assign(total + 2, 0);
-    fill_.assign(total + 2, 0);
     cell_of_.assign(particles, 0);
     sorted_.assign(particles, 0);
   }
@@ -61,23 +63,29 @@ class CellGrid {
       ++start_[static_cast<std::size_t>(cell_of_[i]) + 1];
     }
     for (std::size_t c = 0; c <= cell_count(); ++c) start_[c + 1] += start_[c];
-    // Stable counting sort: particles keep their storage order within a cell.
-    fill_ = start_;
-    for (std::size_t i = 0; i < n; ++i) sorted_[fill_[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::int32_t>(i);
+    // Stable counting sort: particles keep their storage order within a cell. Each cell's
+    // start serves as its write cursor and ends up at the next cell's start; one shift
+    // restores it (no second array of cells).
+    for (std::size_t i = 0; i < n; ++i) {
+      sorted_[static_cast<std::size_t>(start_[static_cast<std::size_t>(cell_of_[i])]++)] = static_cast<std::int32_t>(i);
+    }
+    for (std::size_t c = cell_count() + 1; c > 0; --c) start_[c] = start_[c - 1];
+    start_[0] = 0;
     return outside;
   }
 
   const std::vector<std::int32_t>& sorted() const { return sorted_; }
   std::int32_t cell_of(std::size_t i) const { return cell_of_[i]; }
 
-  // Calls f(j) for every particle j in the 3^D cells around particle i's cell.
+  // Calls f(j) for every particle j in the (2·span + 1)^D cells around particle i's cell.
   template <typename F>
   void for_each_neighbour(std::size_t i, F&& f) const {
     const std::int64_t c = cell_of_[i];
+    const std::int64_t s = span_;
     if constexpr (D == 2) {
       const std::int64_t cx = c % dims_[0], cy = c / dims_[0];
-      const std::int64_t x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < dims_[0] ? cx + 1 : cx;
-      for (std::int64_t y = (cy > 0 ? cy - 1 : 0); y <= cy + 1 && y < dims_[1]; ++y) {
+      const std::int64_t x0 = std::max<std::int64_t>(cx - s, 0), x1 = std::min<std::int64_t>(cx + s, dims_[0] - 1);
+      for (std::int64_t y = std::max<std::int64_t>(cy - s, 0); y <= cy + s && y < dims_[1]; ++y) {
         const std::int32_t b = start_[static_cast<std::size_t>(y * dims_[0] + x0)];
         const std::int32_t e = start_[static_cast<std::size_t>(y * dims_[0] + x1 + 1)];
         for (std::int32_t k = b; k < e; ++k) f(static_cast<std::size_t>(sorted_[static_cast<std::size_t>(k)]));
@@ -85,9 +93,9 @@ class CellGrid {
     } else {
       const std::int64_t nx = dims_[0], ny = dims_[1];
       const std::int64_t cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
-      const std::int64_t x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < nx ? cx + 1 : cx;
-      for (std::int64_t z = (cz > 0 ? cz - 1 : 0); z <= cz + 1 && z < dims_[2]; ++z) {
-        for (std::int64_t y = (cy > 0 ? cy - 1 : 0); y <= cy + 1 && y < ny; ++y) {
+      const std::int64_t x0 = std::max<std::int64_t>(cx - s, 0), x1 = std::min<std::int64_t>(cx + s, nx - 1);
+      for (std::int64_t z = std::max<std::int64_t>(cz - s, 0); z <= cz + s && z < dims_[2]; ++z) {
+        for (std::int64_t y = std::max<std::int64_t>(cy - s, 0); y <= cy + s && y < ny; ++y) {
           const std::int64_t row = (z * ny + y) * nx;
           const std::int32_t b = start_[static_cast<std::size_t>(row + x0)];
           const std::int32_t e = start_[static_cast<std::size_t>(row + x1 + 1)];
@@ -100,8 +108,9 @@ class CellGrid {
  private:
   Vec<D> lo_;
   double size_, inv_size_;
+  int span_;
   int dims_[D];
-  std::vector<std::int32_t> start_, fill_, cell_of_, sorted_;
+  std::vector<std::int32_t> start_, cell_of_, sorted_;
 };
 
 }  // namespace landslide::sph
