@@ -34,8 +34,7 @@ import numpy as np
 import yaml
 from google.protobuf import json_format
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RESULTS = os.path.join(ROOT, "bench", "results")
+from bench_results import RESULTS, ROOT, load_previous  # noqa: E402
 SCENE = "tests/scenes/solitary_coarse.yaml"
 TERMINAL = None  # filled in once the stubs are imported: {SUCCEEDED, FAILED, CANCELLED}
 
@@ -329,14 +328,6 @@ def submit_burst(d, scenario, jobs, threads):
 
 
 # ---------------------------------------------------------------------------------------------
-
-
-def load_previous(name):
-    path = os.path.join(RESULTS, name)
-    if os.path.exists(path):
-        with open(path) as f:
-            return json.load(f)
-    return None
 
 
 def best(runs, key, pick):

@@ -19,8 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RESULTS = os.path.join(ROOT, "bench", "results")
+from bench_results import RESULTS, ROOT, load_previous  # noqa: E402
 A = 0.05715  # Martin & Moyce column width
 
 
@@ -50,14 +49,6 @@ def front_error(result_file):
     z = np.interp(ref[:, 0], t * np.sqrt(2 * 9.81 / A), x / A)
     err = np.abs(z - ref[:, 1]) / ref[:, 1]
     return float(err.mean()), float(err.max())
-
-
-def load_previous(name):
-    path = os.path.join(RESULTS, name)
-    if os.path.exists(path):
-        with open(path) as f:
-            return json.load(f)
-    return None
 
 
 def main():

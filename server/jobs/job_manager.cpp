@@ -427,12 +427,7 @@ void JobManager::watch(const Caller& caller, const v1::WatchJobRequest& request,
                        const std::function<bool(const v1::JobEvent&)>& write, const Cancelled& cancelled) {
   if (request.after_seq() < 0) throw invalid("after_seq: must not be negative");
   const JobRecord r = visible_job(caller, request.job_id());
-  std::shared_ptr<EventLog> log;
-  {
-    std::lock_guard lock(mutex_);
-    auto it = live_.find(r.id);
-    if (it != live_.end()) log = it->second.events;
-  }
+  auto log = live_part(r.id, &LiveJob::events);
   if (!log) {
     // Ended before this daemon started: the events are gone, the terminal one is recorded.
     // A watcher that has not seen it (stale attempt, or an earlier seq) gets it; one that has
@@ -468,12 +463,7 @@ void JobManager::stream_gauges(const Caller& caller, const v1::StreamGaugesReque
                                const std::function<bool(const v1::GaugeBatch&)>& write, const Cancelled& cancelled) {
   if (request.after_sample() < 0) throw invalid("after_sample: must not be negative");
   const JobRecord r = visible_job(caller, request.job_id());
-  std::shared_ptr<GaugeLog> log;
-  {
-    std::lock_guard lock(mutex_);
-    auto it = live_.find(r.id);
-    if (it != live_.end()) log = it->second.gauges;
-  }
+  auto log = live_part(r.id, &LiveJob::gauges);
   if (!log) {
     log = std::make_shared<GaugeLog>();
     log->reset(stored_gauges(r.scenario, r.result_path));
@@ -564,12 +554,7 @@ std::string JobManager::result_path(const Caller& caller, const std::string& job
 }
 
 void JobManager::on_event(const std::string& job_id, v1::JobEvent event) {
-  std::shared_ptr<EventLog> log;
-  {
-    std::lock_guard lock(mutex_);
-    auto it = live_.find(job_id);
-    if (it != live_.end()) log = it->second.events;
-  }
+  auto log = live_part(job_id, &LiveJob::events);
   if (log) log->append(std::move(event));
 }
 
@@ -578,12 +563,7 @@ void JobManager::on_progress(const std::string& job_id, const v1::JobProgress& p
 }
 
 void JobManager::on_gauges(const std::string& job_id, const std::vector<probes::Series>& series, bool reset) {
-  std::shared_ptr<GaugeLog> log;
-  {
-    std::lock_guard lock(mutex_);
-    auto it = live_.find(job_id);
-    if (it != live_.end()) log = it->second.gauges;
-  }
+  auto log = live_part(job_id, &LiveJob::gauges);
   if (!log) return;
   if (reset) {
     log->reset(series);

@@ -85,6 +85,14 @@ class JobManager final : private JobSink {
   JobRecord visible_job(const Caller& caller, const std::string& job_id);
   std::string job_dir(const std::string& job_id) const;
   LiveJob& live_job(const JobRecord& record);  // mutex_ held
+  // One of a job's logs (events, gauges), shared so a stream can outlive the job's entry;
+  // null when this process holds none for the job.
+  template <typename Log>
+  std::shared_ptr<Log> live_part(const std::string& job_id, std::shared_ptr<Log> LiveJob::*part) {
+    std::lock_guard lock(mutex_);
+    const auto it = live_.find(job_id);
+    return it == live_.end() ? nullptr : it->second.*part;
+  }
   void dispatch();                              // mutex_ held
   void attempt_done(const JobLaunch& launch, const JobOutcome& outcome);
   void remove_files(const std::string& job_id) const;
