@@ -34,6 +34,28 @@ def _v7(v7):
     return out
 
 
+def _v7_seepage(v7, v7a):
+    rows, by_run = v7a["rows"], {r["run"]: r for r in v7["rows"]}
+    within = sum(abs(r["a_m_error"]) <= 0.3 for r in rows)
+    m = v7a["material"]
+    out = ["### The same sweep under the seepage coupling (A)", "",
+           "The granulate as Fritz's PP-BaSO4, permeable: `numerics.coupling: SEEPAGE`, porosity "
+           f"{m['porosity']}, grain diameter {1000 * m['grain_diameter']:.0f} mm (Ergun's drag); everything else as "
+           "above. Water flows into the slide's pores instead of being pushed by an impermeable piston.", "",
+           "| run | P | a_M interface (m) | error | a_M seepage (m) | error | raw a_M seepage (m) |",
+           "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        b = by_run[r["run"]]
+        out.append(f"| {r['run']} | {r['P']:.2f} | {b['a_m']:.3f} | {_pct(b['a_m_error'])} | {r['a_m']:.3f} | "
+                   f"{_pct(r['a_m_error'])} | {r['a_m_raw']:.3f} |")
+    out += ["", f"Within ±30 %: {within} of {len(rows)} (interface: "
+            f"{sum(abs(r['a_m_error']) <= 0.3 for r in v7['rows'])}). Log–log slope {v7a['trend_slope']:.2f}. The fast "
+            "run's largest crest stands at g2, nearest the impact, where its plunging breaker is still steepening; "
+            "run by run a_M moves by 10–20 % with small changes of either model, so the sweep, not one run, is the "
+            "measure (`docs/solver.md`, Known weaknesses).", ""]
+    return out
+
+
 def _v10(v10):
     out = ["## V10: dilatancy study", "",
            "Both paper cases at ψ = 0, φ/3, φ/2 and φ under both plastic-potential forms (MODEL.md §1.3); "
@@ -42,11 +64,15 @@ def _v10(v10):
            "columns). ε_v: the soil's mean volumetric strain ln(ρ₀/ρ) at the end, positive for dilation; the "
            "continuity density also falls wherever grains move apart, so a slide that spreads into a thin "
            "sheet or throws grains shows some at ψ = 0 too: compare the rows with each other, not with zero. "
-           "The paper's finding to reproduce: the associated rule (ψ = φ) dilates unphysically.", ""]
+           "The paper's finding to reproduce: the associated rule (ψ = φ) dilates unphysically. Each case "
+           "is run under both couplings (MODEL.md §1.4: the interface coupling's impermeable slide, the seepage "
+           "coupling's permeable skeleton with water particles in its pores).", ""]
     for key, rows in v10.items():
         case = v10_dilatancy.CASES[key]
-        out += [f"### {key} slide (`{case.scene_path}`, φ = {case.friction_deg}°, Δx = {rows[0]['dx']} m, "
-                f"to t = {case.end_time} s)", "",
+        coupling = ("seepage coupling: " + ", ".join(f"{k} {v}" for k, v in case.seepage.items())
+                    if case.seepage else "interface coupling")
+        out += [f"### {key.split('_')[0]} slide, {coupling} (`{case.scene_path}`, φ = {case.friction_deg}°, "
+                f"Δx = {rows[0]['dx']} m, to t = {case.end_time} s)", "",
                 "| ψ | form | run-out (m) | deposit (m) | max crest (m) | min trough (m) | ε_v |",
                 "|---|---|---|---|---|---|---|"]
         for r in rows:
@@ -61,16 +87,19 @@ def _v10(v10):
     return out
 
 
-def _bingham(rows):
-    out = ["## Slide models compared: Drucker–Prager against Bingham", "",
-           "The fast slide (V9) with its granulate as an elasto-plastic Drucker–Prager soil and as a regularised "
+def _slide_models(rows):
+    out = ["## Slide models compared: Drucker–Prager, Bingham, rigid block", "",
+           "The fast slide (V9) with its granulate as an elasto-plastic Drucker–Prager soil, as a regularised "
            "Bingham fluid (`slides[].bingham`), whose yield stress is the granulate's Coulomb strength at the "
-           "slide's mid-depth on the ramp, ρ g (s/2) cos 45° tan 43° ≈ 800 Pa. Same measures as V10.", "",
+           "slide's mid-depth on the ramp, ρ g (s/2) cos 45° tan 43° ≈ 800 Pa, and as a rigid block of the same "
+           "shape and density sliding freely (`slides[].rigid.free_sliding`) on the same 24° bed. The block "
+           "translates without rotating, so it meets the channel floor in a plastic impact at the ramp's toe "
+           "and slides on along it. Same measures as V10.", "",
            "| model | status | run-out (m) | deposit (m) | max crest (m) | ε_v |", "|---|---|---|---|---|---|"]
     for r in rows:
         out.append(f"| {r['model']} | {r['status']} | {r['runout']:.3f} | {r['deposit_thickness']:.3f} | "
                    f"{r['max_crest']:.3f} | {100 * r['volumetric_strain']:+.1f} % |")
-    return out + ["", "![Bingham against Drucker–Prager](bingham_vs_drucker_prager.png)", ""]
+    return out + ["", "![Slide models compared](slide_models.png)", ""]
 
 
 def _hard(rows):
@@ -116,8 +145,9 @@ def markdown(report):
         "V9, the fast subaerial granular slide (`scenes/fast_slide_subaerial.yaml`, ψ = 0):", "",
         "![V9 snapshots](v9_snapshots.png)", "", "![V9 gauges](v9_gauges.png)", ""]
     lines += _v7(report["v7"])
+    lines += _v7_seepage(report["v7"], report["v7_seepage"])
     lines += _v10(report["v10"])
-    lines += _bingham(report["bingham"])
+    lines += _slide_models(report["slide_models"])
     lines += _hard(report["hard_cases"])
     lines += _fine(report["fine"])
     lines += ["## Speed against error", "",

@@ -11,8 +11,9 @@
 #                                # against Heller & Hager at 3 resolutions, the submerged heap, coupled
 #                                # throughput beside the water-only case; about 15 minutes)
 #   bash bench/run.sh report     # the validation report (bench/validation_report.py: the V7 Heller &
-#                                # Hager sweep, the V10 dilatancy study, V8/V9 snapshots and gauges,
-#                                # H1/H5, speed against error) into docs/validation/; about 40 minutes;
+#                                # Hager sweep and the V10 dilatancy study under both couplings, V8/V9
+#                                # snapshots and gauges, the slide models, H1/H5, speed against error)
+#                                # into docs/validation/; about 70 minutes;
 #                                # --reuse keeps unchanged runs from build/validation_runs/
 #   bash bench/run.sh daemon     # only the job-service benchmarks (bench/daemon_bench.py: overhead
 #                                # against landslide-solve, a 200-job submit burst, 100 watchers;

@@ -21,10 +21,11 @@ FORMS = {"PLASTIC_POTENTIAL_BUI2008": "Bui 2008 (3 sin ψ)", "PLASTIC_POTENTIAL_
 
 
 class Case:
-    def __init__(self, key, scene, dx, end_time, output_interval, front_sign, bed, gauges, deposit_x):
+    def __init__(self, key, scene, dx, end_time, output_interval, front_sign, bed, gauges, deposit_x, seepage=None):
         self.key, self.scene_path, self.dx, self.end_time = key, scene, dx, end_time
         self.output_interval, self.front_sign, self.bed, self.gauges = output_interval, front_sign, bed, gauges
         self.deposit_x = deposit_x  # the part of the floor whose soil counts as deposit: (lo, hi)
+        self.seepage = seepage  # None: the interface coupling; else the slide's changes for the seepage coupling
         with open(f"{ROOT}/{scene}") as f:
             self.base = yaml.safe_load(f)
         self.friction_deg = self.base["slides"][0]["drucker_prager"]["friction_deg"]
@@ -35,17 +36,28 @@ class Case:
         dp = s["slides"][0]["drucker_prager"]
         dp["dilatancy_deg"] = round(psi_deg, 4)
         dp["plastic_potential"] = form
+        if self.seepage:
+            s.setdefault("numerics", {})["coupling"] = "COUPLING_SEEPAGE"
+            dp.update(self.seepage)
         s["resolution"]["dx"] = self.dx
         s["run"].update({"end_time": self.end_time, "output_interval": self.output_interval})
         return s
 
 
+SLOW_GAUGES = ["g_above_slide", "g_3_0", "g_2_5", "g_2_0", "g_1_5", "g_1_0"]
 CASES = {
     "slow": Case("slow", "scenes/slow_slide_submerged.yaml", 0.03, 2.0, 0.1, -1,
-                 lambda x: np.maximum(0.0, x - 2.4), ["g_above_slide", "g_3_0", "g_2_5", "g_2_0", "g_1_5", "g_1_0"],
-                 (0.0, 4.0)),
+                 lambda x: np.maximum(0.0, x - 2.4), SLOW_GAUGES, (0.0, 4.0)),
     "fast": Case("fast", "scenes/fast_slide_subaerial.yaml", 0.02, 1.6, 0.1, +1,
                  lambda x: np.maximum(0.0, 1.8 - x), ["g2", "g3", "g4"], (1.8, 7.8)),
+    # The same under the seepage coupling. The slow slide's 1950 kg/m3 is saturated; its skeleton,
+    # whose pores the water particles fill, weighs 1950 - 0.38 * 1000 = 1570 kg/m3 (porosity 0.38 and
+    # k = 1 mm/s as bundled). The fast slide is Fritz's dry granulate, as in the V7 seepage sweep.
+    "slow_seepage": Case("slow_seepage", "scenes/slow_slide_submerged.yaml", 0.03, 2.0, 0.1, -1,
+                         lambda x: np.maximum(0.0, x - 2.4), SLOW_GAUGES, (0.0, 4.0), seepage={"density": 1570.0}),
+    "fast_seepage": Case("fast_seepage", "scenes/fast_slide_subaerial.yaml", 0.02, 1.6, 0.1, +1,
+                         lambda x: np.maximum(0.0, 1.8 - x), ["g2", "g3", "g4"], (1.8, 7.8),
+                         seepage={"porosity": 0.39, "grain_diameter": 0.004}),
 }
 
 
@@ -88,7 +100,7 @@ def measure(case, result_file, density0):
             "volumetric_strain": float(np.mean(np.log(density0 / rho)))}
 
 
-def run(solver, workdir, reuse=False, cases=("slow", "fast"), threads=2):
+def run(solver, workdir, reuse=False, cases=tuple(CASES), threads=2):
     out = {}
     for key in cases:
         case = CASES[key]
@@ -134,7 +146,9 @@ def plot(case_key, rows, path):
     ax_v.set_xlabel("ψ (degrees)")
     ax_v.set_ylabel("soil volumetric strain ln(ρ₀/ρ) at the end (%)")
     ax_v.set_title("squares: Bui 2008, circles: α_ψ")
-    fig.suptitle(f"V10 dilatancy study, {case_key} slide (φ = {case.friction_deg}°, Δx = {case.dx} m)")
+    coupling = "seepage coupling" if case.seepage else "interface coupling"
+    fig.suptitle(f"V10 dilatancy study, {case_key.split('_')[0]} slide, {coupling} (φ = {case.friction_deg}°, "
+                 f"Δx = {case.dx} m)")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

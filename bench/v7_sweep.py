@@ -33,10 +33,26 @@ SLIDES = [
 ]
 
 
-def run(solver, workdir, dx, reuse=False, slides=SLIDES, threads=2):
+# The seepage coupling's granulate: Fritz (2002)'s PP-BaSO4, grains d = 4 mm of 2.64 t/m3 at a
+# bulk density of 1.62 t/m3, so n = 1 - 1.62/2.64 = 0.39; Ergun's drag from d.
+SEEPAGE = {"porosity": 0.39, "grain_diameter": 0.004}
+
+
+def seepage_scene(scene):
+    scene.setdefault("numerics", {})["coupling"] = "COUPLING_SEEPAGE"
+    scene["slides"][0]["drucker_prager"].update(SEEPAGE)
+    return scene
+
+
+def run(solver, workdir, dx, reuse=False, slides=SLIDES, threads=2, seepage=False):
+    """The sweep under the interface coupling (B), or with seepage=True under the seepage coupling (A)."""
     rows = []
     for slide in slides:
-        s = run_scene(solver, slide.scene(dx, END, SNAPSHOT_INTERVAL), threads, workdir, f"v7_{slide.name}_{dx}", reuse)
+        scene = slide.scene(dx, END, SNAPSHOT_INTERVAL)
+        if seepage:
+            scene = seepage_scene(scene)
+        tag = "v7a" if seepage else "v7"
+        s = run_scene(solver, scene, threads, workdir, f"{tag}_{slide.name}_{dx}", reuse)
         impact = hh.slide_at_impact(s["result_file"], slide.depth)
         if impact is None:
             raise SystemExit(f"V7 run {slide.name}: the slide never reached the water")
@@ -55,7 +71,7 @@ def run(solver, workdir, dx, reuse=False, slides=SLIDES, threads=2):
                      "wall_seconds": s["wall_seconds"], "particle_steps_per_second": s["particle_steps_per_second"],
                      "result_file": s["result_file"]})
         r = rows[-1]
-        print(f"V7 {slide.name}: V_s {r['impact_speed']:.2f} m/s, P {r['P']:.2f}, a_M {a_m:.3f} m vs "
+        print(f"V7{' (seepage)' if seepage else ''} {slide.name}: V_s {r['impact_speed']:.2f} m/s, P {r['P']:.2f}, a_M {a_m:.3f} m vs "
               f"{a_formula:.3f} m ({100 * r['a_m_error']:+.0f} %), {s['wall_seconds']:.0f} s", flush=True)
     return rows
 
@@ -67,18 +83,24 @@ def trend_slope(rows):
     return float(np.polyfit(p, a, 1)[0])
 
 
-def plot(rows, path):
+def plot(rows, path, seepage_rows=None):
+    """a_M/h against P for the sweep; with seepage_rows, the seepage coupling's runs beside the
+    interface coupling's."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    p = np.linspace(0.8 * min(r["P"] for r in rows), 1.2 * max(r["P"] for r in rows), 50)
+    every = rows + (seepage_rows or [])
+    p = np.linspace(0.8 * min(r["P"] for r in every), 1.2 * max(r["P"] for r in every), 50)
     ax.plot(p, 4 / 9 * p ** 0.8, "k-", label="Heller & Hager (2010)")
     ax.fill_between(p, 0.7 * 4 / 9 * p ** 0.8, 1.3 * 4 / 9 * p ** 0.8, color="0.85", label="±30 % scatter")
-    for r in rows:
-        ax.plot(r["P"], r["a_m"] / r["depth"], "o", color="C0")
-        ax.annotate(r["run"], (r["P"], r["a_m"] / r["depth"]), textcoords="offset points", xytext=(4, 4), fontsize=8)
+    for k, (group, marker, label) in enumerate(((rows, "o", "interface coupling (B)"),
+                                                 (seepage_rows or [], "s", "seepage coupling (A)"))):
+        for i, r in enumerate(group):
+            ax.plot(r["P"], r["a_m"] / r["depth"], marker, color=f"C{k}", label=label if i == 0 else None)
+            ax.annotate(r["run"], (r["P"], r["a_m"] / r["depth"]), textcoords="offset points", xytext=(4, 4),
+                        fontsize=7, color=f"C{k}")
     ax.set_xlabel("impulse product P")
     ax.set_ylabel("a_M / h")
     ax.set_title(f"V7 sweep, Δx = {rows[0]['dx']} m")
-    ax.legend(loc="upper left")
+    ax.legend(loc="upper left", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

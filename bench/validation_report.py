@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""The validation report, one command (bash bench/run.sh report): runs the Heller & Hager sweep (V7),
-the dilatancy study (V10, which also gives the V8 and V9 snapshots and gauge traces) and the coupled
-hard cases H1 and H5, then writes docs/validation/README.md with its PNG figures and report.json.
+"""The validation report, one command (bash bench/run.sh report): runs the Heller & Hager sweep (V7)
+and the dilatancy study (V10, which also gives the V8 and V9 snapshots and gauge traces) under the
+interface and the seepage couplings, the fast slide as Drucker-Prager, Bingham and rigid slides, and
+the coupled hard cases H1 and H5, then writes docs/validation/README.md with its PNG figures and
+report.json.
 Speed against error also takes in the water, soil and coupled benchmarks' committed results
 (bench/results/*.json), so every benchmarked case sits on one figure.
 
@@ -60,26 +62,34 @@ def hard_cases(solver, work, dx, reuse):
     return rows
 
 
-def bingham_comparison(solver, work, reuse, elasto_plastic):
-    """The paper's comparison of slide models on the fast slide: the granulate as a regularised
-    Bingham fluid whose yield stress is its Coulomb strength at the slide's mid-depth on the ramp,
-    tau_y = rho g (s/2) cos(45) tan(43) ~ 800 Pa (mu_B = 1 Pa s, m = 0.1 s), beside the
-    Drucker-Prager run (V10's psi = 0)."""
+def slide_models(solver, work, reuse, elasto_plastic):
+    """The paper's comparison of slide models on the fast slide, beside the Drucker-Prager run
+    (V10's psi = 0): the granulate as a regularised Bingham fluid whose yield stress is its
+    Coulomb strength at the slide's mid-depth on the ramp, tau_y = rho g (s/2) cos(45) tan(43)
+    ~ 800 Pa (mu_B = 1 Pa s, m = 0.1 s), and as a rigid block of the same shape and density
+    sliding freely on the same 24-degree bed."""
     case = v10_dilatancy.CASES["fast"]
-    scene = case.scene(0.0, "PLASTIC_POTENTIAL_ALPHA_PSI")
-    scene["name"] = "bingham_fast_slide"
-    slide = scene["slides"][0]
-    density = slide.pop("drucker_prager")["density"]
-    slide["bingham"] = {"density": density, "yield_stress": 800.0, "plastic_viscosity": 1.0, "regularisation": 0.1}
-    s = run_scene(solver, scene, 2, work, f"bingham_fast_{case.dx}", reuse)
-    row = {"model": "Bingham (τ_y 800 Pa, μ_B 1 Pa s, m 0.1 s)", "status": s["status"],
-           **v10_dilatancy.measure(case, s["result_file"], density), "result_file": s["result_file"]}
-    dp = {"model": "Drucker–Prager (φ 43°, ψ 0)", "status": elasto_plastic.get("status"),
-          **{k: elasto_plastic[k] for k in ("t", "front", "runout", "deposit_thickness", "max_crest", "min_trough",
-                                            "volumetric_strain")}, "result_file": elasto_plastic["result_file"]}
-    print(f"Bingham fast slide: run-out {row['runout']:.3f} m, deposit {row['deposit_thickness']:.3f} m, crest "
-          f"{row['max_crest']:.3f} m", flush=True)
-    return [dp, row]
+    rows = [{"model": "Drucker–Prager (φ 43°, ψ 0)", "status": elasto_plastic.get("status"),
+             **{k: elasto_plastic[k] for k in ("t", "front", "runout", "deposit_thickness", "max_crest", "min_trough",
+                                               "volumetric_strain")}, "result_file": elasto_plastic["result_file"]}]
+    for key, model, material in (
+            ("bingham", "Bingham (τ_y 800 Pa, μ_B 1 Pa s, m 0.1 s)",
+             lambda rho: {"bingham": {"density": rho, "yield_stress": 800.0, "plastic_viscosity": 1.0,
+                                      "regularisation": 0.1}}),
+            ("rigid", "rigid block, sliding freely (δ 24°)",
+             lambda rho: {"rigid": {"density": rho, "free_sliding": {}}})):
+        scene = case.scene(0.0, "PLASTIC_POTENTIAL_ALPHA_PSI")
+        scene["name"] = f"{key}_fast_slide"
+        slide = scene["slides"][0]
+        density = slide.pop("drucker_prager")["density"]
+        slide.update(material(density))
+        s = run_scene(solver, scene, 2, work, f"{key}_fast_{case.dx}", reuse)
+        rows.append({"model": model, "status": s["status"], **v10_dilatancy.measure(case, s["result_file"], density),
+                     "result_file": s["result_file"]})
+        r = rows[-1]
+        print(f"{model} fast slide: run-out {r['runout']:.3f} m, deposit {r['deposit_thickness']:.3f} m, crest "
+              f"{r['max_crest']:.3f} m", flush=True)
+    return rows
 
 
 def fine_runs(solver, work, reuse):
@@ -139,15 +149,18 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     os.makedirs(OUT, exist_ok=True)
     if args.quick:
-        v10_dilatancy.CASES["slow"].dx = 0.05
-        v10_dilatancy.CASES["fast"].dx = 0.03
+        for key, case in v10_dilatancy.CASES.items():
+            case.dx = 0.05 if key.startswith("slow") else 0.03
     v7_dx = 0.03 if args.quick else 0.02
     report = {"date": datetime.datetime.utcnow().strftime("%Y-%m-%dT%H:%M:%SZ"), "cpu_model": cpu_model(),
               "cpus": os.cpu_count(), "quick": args.quick}
 
     v7_rows = v7_sweep.run(args.solver, args.work, v7_dx, args.reuse)
-    v7_sweep.plot(v7_rows, os.path.join(OUT, "v7_sweep.png"))
+    v7a_rows = v7_sweep.run(args.solver, args.work, v7_dx, args.reuse, seepage=True)
+    v7_sweep.plot(v7_rows, os.path.join(OUT, "v7_sweep.png"), v7a_rows)
     report["v7"] = {"rows": v7_rows, "trend_slope": v7_sweep.trend_slope(v7_rows)}
+    report["v7_seepage"] = {"rows": v7a_rows, "trend_slope": v7_sweep.trend_slope(v7a_rows),
+                            "material": v7_sweep.SEEPAGE}
 
     v10 = v10_dilatancy.run(args.solver, args.work, args.reuse)
     for key, rows in v10.items():
@@ -164,8 +177,8 @@ def main():
     figs.gauge_traces(base["fast"]["result_file"], ["g1", "g2", "g3", "g4"], os.path.join(OUT, "v9_gauges.png"),
                       "V9 fast subaerial slide: free surface at the gauges")
 
-    report["bingham"] = bingham_comparison(args.solver, args.work, args.reuse, base["fast"])
-    figs.slide_comparison(report["bingham"], os.path.join(OUT, "bingham_vs_drucker_prager.png"))
+    report["slide_models"] = slide_models(args.solver, args.work, args.reuse, base["fast"])
+    figs.slide_comparison(report["slide_models"], os.path.join(OUT, "slide_models.png"))
 
     report["hard_cases"] = hard_cases(args.solver, args.work, 0.03 if args.quick else 0.02, args.reuse)
     if args.fine:
@@ -178,7 +191,8 @@ def main():
 
     with open(os.path.join(OUT, "README.md"), "w") as f:
         f.write(report_text.markdown(report))
-    for rows in [report["v7"]["rows"], *report["v10"].values(), report["hard_cases"], report["bingham"]]:
+    for rows in [report["v7"]["rows"], report["v7_seepage"]["rows"], *report["v10"].values(), report["hard_cases"],
+                 report["slide_models"]]:
         for r in rows:
             r.pop("result_file", None)
     with open(os.path.join(OUT, "report.json"), "w") as f:

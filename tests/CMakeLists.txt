@@ -7,7 +7,9 @@ add_executable(landslide_unit_tests
   unit/particle_layout_test.cpp
   unit/particle_store_test.cpp
   unit/prescribed_motion_test.cpp
+  unit/rigid_body_contact_test.cpp
   unit/scene_file_test.cpp
+  unit/seepage_coupling_test.cpp
   unit/soil_physics_test.cpp
   unit/soil_water_coupling_test.cpp
   unit/validation_test.cpp
@@ -33,6 +35,7 @@ if(LANDSLIDE_SOLVER_TESTS)
     validation/bingham_validation_test.cpp
     validation/coupling_validation_test.cpp
     validation/rigid_slide_validation_test.cpp
+    validation/seepage_validation_test.cpp
     validation/slide_studies_test.cpp
     validation/soil_validation_test.cpp
     validation/water_validation_test.cpp

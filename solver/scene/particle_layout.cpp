@@ -207,6 +207,30 @@ bool visit_layout(const Scene& scene, double dx, const std::function<bool(const 
     }
   }
 
+  // Seepage coupling: water regions fill the pores of the slides they cover. Water particles
+  // keep the lattice's mass ρ_w Δx² and a pore holds the partial density n ρ_w, so pore water
+  // lies on its own lattice of spacing Δx/√n (seepage_coupling.hpp).
+  if (scene.numerics.coupling == Coupling::Seepage) {
+    for (std::size_t s = 0; s < scene.slides.size(); ++s) {
+      const auto* dp = std::get_if<DruckerPrager>(&scene.slides[s].material);
+      const auto& outline = slide_outlines[s];
+      if (!dp || !(dp->porosity > 0.0) || outline.size() < 3) continue;
+      const Lattice pores{lat.origin, dx / std::sqrt(dp->porosity)};
+      const auto b = geometry::bounds(outline);
+      for (std::int64_t j = pores.lo(b.min.y(), pores.origin.y()); j <= pores.hi(b.max.y(), pores.origin.y()); ++j) {
+        for (std::int64_t i = pores.lo(b.min.x(), pores.origin.x()); i <= pores.hi(b.max.x(), pores.origin.x()); ++i) {
+          const Point p = pores.at(i, j);
+          if (!region_contains(scene.slides[s].region, outline, p) || !clear_of_walls(p)) continue;
+          for (std::size_t r = 0; r < water_outlines.size(); ++r) {
+            if (water_outlines[r].size() < 3 || !region_contains(scene.water.regions[r], water_outlines[r], p)) continue;
+            if (!visit({Phase::Water, static_cast<int>(r), p})) return false;
+            break;
+          }
+        }
+      }
+    }
+  }
+
   // A solitary wave adds the hump above the still-water level over the water's x range.
   if (const auto wave = solitary_profile(scene)) {
     const double level = *still_water_level(scene);

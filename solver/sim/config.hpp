@@ -10,6 +10,7 @@
 #include "physics/damping_zone.hpp"
 #include "physics/drucker_prager.hpp"
 #include "physics/prescribed_motion.hpp"
+#include "physics/seepage_coupling.hpp"
 #include "scene/scene.hpp"
 #include "sph/vec.hpp"
 
@@ -29,13 +30,17 @@ struct WaterModel {
 // One slide's constants, resolved once (slide index = the particles' Body): a Drucker–Prager
 // soil; a Bingham fluid (then `model` is unused and the stress is the fluid's function of the
 // strain rate and density; the pore pressure does not apply: its stress is total); or a rigid
-// body in prescribed motion (no stress: it moves by its keyframes and only the water feels it).
+// body, stress-free, in prescribed motion (it moves by its keyframes and only the water feels
+// it) or sliding freely (one translating body under gravity, water and wall contact).
 struct SoilMaterial {
   physics::DruckerPrager model;
   bool bingham = false;
   physics::BinghamFluid fluid;
   bool rigid = false;
-  physics::PrescribedMotion motion;
+  bool free_sliding = false;         // rigid: moved by gravity, water and walls, not keyframes
+  std::optional<double> basal_mu;    // free sliding: tan δ; nullopt = the touching walls' own
+  physics::PrescribedMotion motion;  // rigid, not free sliding
+  physics::SeepageSoil seepage;      // Drucker–Prager under the seepage coupling
   double rho0 = 0.0;
   double mass = 0.0;  // ρ0 Δx^D
   double k0 = 0.0;    // 1 − sinφ, for the geostatic stress and the diffusion's correction
@@ -66,8 +71,10 @@ struct PhysicsPlan {
   bool soil_stress_diffusion = false;
   bool soil_artificial_stress = false;  // Monaghan–Gray, for cohesive soil
   bool bingham = false;                 // a slide is a regularised Bingham fluid
-  bool rigid = false;                   // a slide is a rigid body in prescribed motion
-  bool soil_water = false;              // interface coupling (B), when a scene has both phases
+  bool rigid = false;                   // a slide is a rigid body (prescribed or sliding freely)
+  bool rigid_free = false;              // ... sliding freely: the body's sum and wall contact
+  bool soil_water = false;              // both phases, coupled: interface (B) unless seepage
+  bool seepage = false;                 // seepage coupling (A) instead of the interface
   std::vector<std::string> describe() const;
 };
 
@@ -105,6 +112,8 @@ struct Config {
   std::vector<ProbeSpec> probes;
   // Guard: a particle faster than this is a blow-up, not physics.
   double speed_limit = 0.0;
+  // Seepage coupling (A): the water's side of the drag (its mass, density, viscosity, |g|).
+  physics::SeepageCoupling seepage;
   // The tops of the walls along the domain's left and right sides (−∞ where no wall is near a
   // side; +∞, closed, unless set up from a scene): water or soil leaving sideways above them
   // flew over the wall, it did not go through.

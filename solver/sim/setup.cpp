@@ -30,8 +30,16 @@ std::vector<std::string> PhysicsPlan::describe() const {
   if (soil_stress_diffusion) terms.emplace_back("soil: stress diffusion with geostatic correction");
   if (soil_artificial_stress) terms.emplace_back("soil: Monaghan-Gray artificial stress");
   if (bingham) terms.emplace_back("slide: regularised Bingham fluid (Papanastasiou), Tait pressure, total stress");
-  if (rigid) terms.emplace_back("slide: rigid body in prescribed motion (keyframes), a moving boundary for the water");
-  if (soil_water) terms.emplace_back("soil-water: interface coupling (B), soil as a moving Adami wall, symmetric pressure + viscous pair forces");
+  if (rigid && !rigid_free) terms.emplace_back("slide: rigid body in prescribed motion (keyframes), a moving boundary for the water");
+  if (rigid_free) {
+    terms.emplace_back("slide: rigid body sliding freely (translation; gravity, water reaction, unilateral wall contact, Coulomb basal friction)");
+  }
+  if (soil_water && !seepage) {
+    terms.emplace_back("soil-water: interface coupling (B), soil as a moving Adami wall, symmetric pressure + viscous pair forces");
+  }
+  if (seepage) {
+    terms.emplace_back("soil-water: seepage coupling (A), interpenetrating phases, porosity-weighted pressure, Darcy/Ergun drag (relaxed)");
+  }
   return terms;
 }
 
@@ -42,10 +50,7 @@ std::optional<std::string> unsupported(const scene::Scene& s) {
   for (std::size_t i = 0; i < s.slides.size(); ++i) {
     const std::string path = "slides[" + std::to_string(i) + "]";
     soil = true;
-    if (const auto* rb = std::get_if<scene::RigidBody>(&s.slides[i].material)) {
-      if (!std::holds_alternative<scene::RigidBody::Prescribed>(rb->motion)) {
-        return path + ".rigid.free_sliding: free sliding is not implemented in this version; use prescribed motion";
-      }
+    if (std::holds_alternative<scene::RigidBody>(s.slides[i].material)) {
       rigid = i;
       continue;
     }
@@ -57,12 +62,20 @@ std::optional<std::string> unsupported(const scene::Scene& s) {
     }
   }
   if (rigid && s.slides.size() > 1) {
-    // A prescribed body only moves the water: soil or another body would pass through it.
+    // A rigid body meets only water and walls: soil or another body would pass through it.
     return "slides[" + std::to_string(*rigid) + "].rigid: a rigid slide must be the scene's only slide in this version";
   }
   if (soil && !s.water.regions.empty()) {
-    if (s.numerics.coupling != scene::Coupling::Interface) {
-      return "numerics.coupling: only INTERFACE runs in this version (SEEPAGE and HYBRID are not implemented)";
+    if (s.numerics.coupling == scene::Coupling::Hybrid) {
+      return "numerics.coupling: HYBRID is not implemented; use INTERFACE or SEEPAGE";
+    }
+    if (s.numerics.coupling == scene::Coupling::Seepage) {
+      for (std::size_t i = 0; i < s.slides.size(); ++i) {
+        if (!std::holds_alternative<scene::DruckerPrager>(s.slides[i].material)) {
+          return "slides[" + std::to_string(i) +
+                 "]: the seepage coupling takes Drucker-Prager slides only (a Bingham or rigid slide is impermeable: use INTERFACE)";
+        }
+      }
     }
   }
   if (soil && s.numerics.stress_regularisation == scene::StressRegularisation::Shepard) {
@@ -98,6 +111,7 @@ SoilModel soil_model(const scene::Scene& s, double dx) {
       mat.k0 = 1.0 - std::sin(dp->friction);
       mat.c_p = mat.model.elastic.p_wave_speed(dp->density);
       m.c_max = std::max(m.c_max, mat.c_p);
+      mat.seepage = {dp->porosity, dp->density, dp->permeability, dp->grain_diameter};
     } else if (const auto* b = std::get_if<scene::Bingham>(&slide.material)) {
       mat.bingham = true;
       mat.c_p = scene::bingham_sound_speed(s);
@@ -109,9 +123,14 @@ SoilModel soil_model(const scene::Scene& s, double dx) {
       m.nu_max = std::max(m.nu_max, mat.fluid.max_viscosity() / b->density);
     } else if (const auto* rb = std::get_if<scene::RigidBody>(&slide.material)) {
       mat.rigid = true;
-      for (const auto& k : std::get<scene::RigidBody::Prescribed>(rb->motion).keyframes) {
-        mat.motion.t.push_back(k.t);
-        mat.motion.v.push_back(k.velocity);
+      if (const auto* f = std::get_if<scene::RigidBody::FreeSliding>(&rb->motion)) {
+        mat.free_sliding = true;
+        if (f->basal_friction) mat.basal_mu = std::tan(*f->basal_friction);
+      } else {
+        for (const auto& k : std::get<scene::RigidBody::Prescribed>(rb->motion).keyframes) {
+          mat.motion.t.push_back(k.t);
+          mat.motion.v.push_back(k.velocity);
+        }
       }
       mat.rho0 = rb->density;
       mat.mass = rb->density * dx * dx;
@@ -127,7 +146,8 @@ SoilModel soil_model(const scene::Scene& s, double dx) {
 // Geostatic K0 stress (MODEL.md §1.3): σ_yy = ρ g (y − y_top), σ_xx = σ_zz = K0 σ_yy, with
 // y_top the top of the slide's own particle column (the lattice keeps columns exact). With
 // water in the scene the stress is effective and the unit weight below the still-water level
-// d is the buoyant one: σ_yy = −g [ρ (y_top − y) − ρ_w (min(y_top, d) − y)⁺]. A Bingham
+// d is the buoyant one: σ_yy = −g [ρ (y_top − y) − ρ_w (min(y_top, d) − y)⁺] (under the seepage
+// coupling (1 − n) ρ_w, the slide's ρ being its skeleton's). A Bingham
 // fluid starts at rest under its total hydrostatic pressure instead.
 void geostatic_stress(const scene::Scene& s, const Config<2>& c, InitialParticles<2>& ip) {
   std::map<std::pair<int, long long>, double> top;  // (slide, column) → highest particle y
@@ -158,7 +178,10 @@ void geostatic_stress(const scene::Scene& s, const Config<2>& c, InitialParticle
     const auto* dp = std::get_if<scene::DruckerPrager>(&s.slides[ip.body[i]].material);
     if (!dp || dp->initial_stress != scene::InitialStress::GeostaticK0) continue;
     const double submerged = c.plan.soil_water ? std::max(0.0, std::min(y_top, c.still_water_level) - y) : 0.0;
-    const double syy = -g * (mat.rho0 * (y_top - y) - c.water.rho0 * submerged);
+    // Buoyancy takes ρ_w from a saturated slide's weight (interface) and (1 − n) ρ_w from a
+    // skeleton whose pore water is carried apart (seepage).
+    const double lift = c.water.rho0 * (c.plan.seepage ? 1.0 - mat.seepage.porosity0 : 1.0);
+    const double syy = -g * (mat.rho0 * (y_top - y) - lift * submerged);
     st[0] = mat.k0 * syy;
     st[1] = syy;
     st[2] = 0.0;
@@ -225,6 +248,9 @@ Setup2 setup_2d(const scene::Scene& s) {
   c.plan.water = !s.water.regions.empty();
   c.plan.soil = !s.slides.empty();
   c.plan.soil_water = c.plan.water && c.plan.soil;
+  c.plan.seepage = c.plan.soil_water && s.numerics.coupling == scene::Coupling::Seepage;
+  // Ergun's viscosity: the laminar model's, else water's at 20 °C.
+  c.seepage = {w.mass, w.rho0, w.laminar && w.nu > 0.0 ? w.rho0 * w.nu : 1.0e-3, s.gravity.norm()};
   if (c.plan.soil) {
     c.soil = soil_model(s, dx);
     c.plan.soil_stress_diffusion = c.soil.zeta > 0.0;
@@ -233,6 +259,8 @@ Setup2 setup_2d(const scene::Scene& s) {
                                  [](const SoilMaterial& m) { return m.bingham; });
     c.plan.rigid = std::any_of(c.soil.materials.begin(), c.soil.materials.end(),
                                [](const SoilMaterial& m) { return m.rigid; });
+    c.plan.rigid_free = std::any_of(c.soil.materials.begin(), c.soil.materials.end(),
+                                    [](const SoilMaterial& m) { return m.free_sliding; });
   }
   for (const auto& z : s.water.damping_zones) c.damping.push_back({z.x_start, z.x_end, z.strength});
   c.plan.damping = !c.damping.empty();
@@ -295,7 +323,8 @@ Setup2 setup_2d(const scene::Scene& s) {
       const SoilMaterial& mat = c.soil.materials[static_cast<std::size_t>(lp.body)];
       rho = mat.rho0;
       // A prescribed body starts at its first keyframe's velocity, not at initial_velocity.
-      const scene::Vec3 v0 = mat.rigid ? scene::Vec3(mat.motion.velocity(0.0)) : slide.initial_velocity;
+      const scene::Vec3 v0 =
+          mat.rigid && !mat.free_sliding ? scene::Vec3(mat.motion.velocity(0.0)) : slide.initial_velocity;
       v = sph::Vec<2>(v0.x(), v0.y());
     }
     if (c.plan.soil) {
@@ -307,8 +336,8 @@ Setup2 setup_2d(const scene::Scene& s) {
     ip.v.push_back(v);
     ip.rho.push_back(rho);
     ip.p.push_back(p);
-    // A prescribed rigid body runs as a stress-free soil body whose material says rigid (the
-    // soil pass moves it, the coupling makes it a moving wall for the water): phase soil.
+    // A rigid body runs as a stress-free soil body whose material says rigid (the soil pass
+    // moves it, the coupling makes it a moving wall for the water): phase soil.
     ip.phase.push_back(static_cast<std::uint8_t>(lp.phase == scene::Phase::Rigid ? scene::Phase::Soil : lp.phase));
     ip.flags.push_back(flags);
     return true;

@@ -91,6 +91,7 @@ Simulation<D>::Simulation(Config<D> config, const InitialParticles<D>& init)
     if (init.stress.size() == init.size() * K) std::copy(init.stress.begin(), init.stress.end(), store_.f64(Field::Stress));
     std::copy(store_.f64(Field::Stress), store_.f64(Field::Stress) + init.size() * K, store_.f64(Field::StressPred));
   }
+  if (config_.plan.seepage) start_partial_density();
   // Rates at t = 0, so that the first half kick has them.
   std::copy(v, v + init.size(), store_.vec(Field::VelocityPred));
   std::copy(rho, rho + init.size(), store_.f64(Field::DensityPred));
@@ -106,6 +107,40 @@ Simulation<D>::Simulation(Config<D> config, const InitialParticles<D>& init)
   }
 }
 
+// Seepage coupling: water near or inside a slide starts at the partial density n ρ(p) of its
+// initial pressure, so that the true density ρ̄/n gives that pressure back (seepage_coupling.hpp).
+template <int D>
+void Simulation<D>::start_partial_density() {
+  const std::size_t n = store_.size();
+  const Vec<D>* x = store_.vec(Field::Position);
+  double* rho = store_.f64(Field::Density);
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  const std::uint8_t* body = store_.u8(Field::Body);
+  grid_.build(x, n);
+  std::vector<double> porosity(n, 1.0);
+  const double support2 = std::pow(2.0 * config_.h, 2);  // both kernels reach 2h
+  auto solid_share = [&](const auto& kernel) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (phase[i] != kWater) continue;
+      double solid = 0.0;
+      grid_.for_each_neighbour(i, [&](std::size_t j) {
+        if (phase[j] != kSoil) return;
+        const double r2 = (x[i] - x[j]).squaredNorm();
+        if (r2 >= support2) return;
+        const SoilMaterial& mat = config_.soil.materials[body[j]];
+        solid += (1.0 - mat.seepage.porosity(rho[j])) * mat.mass / rho[j] * kernel.w(std::sqrt(r2));
+      });
+      porosity[i] = std::clamp(1.0 - solid, 0.05, 1.0);
+    }
+  };
+  if (config_.kernel == scene::Kernel::WendlandC2) {
+    solid_share(physics::WendlandC2<D>(config_.h));
+  } else {
+    solid_share(physics::CubicSpline<D>(config_.h));
+  }
+  for (std::size_t i = 0; i < n; ++i) rho[i] *= porosity[i];
+}
+
 template <int D>
 void Simulation<D>::restore(double time, double dt, std::int64_t step) {
   time_ = eval_time_ = time;
@@ -116,19 +151,27 @@ void Simulation<D>::restore(double time, double dt, std::int64_t step) {
 template <int D>
 void Simulation<D>::evaluate_rates() {
   // The coupling is a template switch, so a water-only or soil-only run keeps its plain loops.
-  const bool coupled = config_.plan.soil_water;
+  const CouplingMode mode = !config_.plan.soil_water ? CouplingMode::None
+                            : config_.plan.seepage   ? CouplingMode::Seepage
+                                                     : CouplingMode::Interface;
+  auto run = [&](const auto& kernel) {
+    switch (mode) {
+      case CouplingMode::None: evaluate<CouplingMode::None>(kernel); break;
+      case CouplingMode::Interface: evaluate<CouplingMode::Interface>(kernel); break;
+      case CouplingMode::Seepage: evaluate<CouplingMode::Seepage>(kernel); break;
+    }
+  };
   if (config_.kernel == scene::Kernel::WendlandC2) {
-    const physics::WendlandC2<D> kernel(config_.h);
-    coupled ? evaluate<true>(kernel) : evaluate<false>(kernel);
+    run(physics::WendlandC2<D>(config_.h));
   } else {
-    const physics::CubicSpline<D> kernel(config_.h);
-    coupled ? evaluate<true>(kernel) : evaluate<false>(kernel);
+    run(physics::CubicSpline<D>(config_.h));
   }
 }
 
 template <int D>
-template <bool Coupled, typename Kernel>
+template <CouplingMode C, typename Kernel>
 void Simulation<D>::evaluate(const Kernel& kernel) {
+  constexpr bool kInterface = C == CouplingMode::Interface, kSeepage = C == CouplingMode::Seepage;
   const std::size_t n = store_.size();
   const Vec<D>* x = store_.vec(Field::Position);
   Vec<D>* vp = store_.vec(Field::VelocityPred);
@@ -147,14 +190,65 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
 
   outside_ = grid_.build(x, n);
+  const std::uint8_t* body = kSeepage ? store_.u8(Field::Body) : nullptr;
+  double* porosity = kSeepage ? store_.f64(Field::Porosity) : nullptr;
+  double* drag = kSeepage ? store_.f64(Field::DragRate) : nullptr;
+  const physics::SeepageCoupling& seep = config_.seepage;
+  const std::vector<SoilMaterial>& materials = config_.soil.materials;
 
-  // Fluid pressure from the predicted density.
+  // Fluid pressure from the predicted density; under the seepage coupling from the true
+  // density ρ̄/n, n the porosity the soil leaves the water (seepage_coupling.hpp).
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (phase[i] != kWater) continue;
-    p[i] = eos_.pressure(rp[i]);
-    pterm[i] = p[i] / (rp[i] * rp[i]);
+    double n_i = 1.0;
+    if constexpr (kSeepage) {
+      double solid = 0.0, kappa = 0.0;
+      const Vec<D> xi = x[i];
+      grid_.for_each_neighbour(i, [&](std::size_t j) {
+        if (phase[j] != kSoil) return;
+        const double r2 = (xi - x[j]).squaredNorm();
+        if (r2 >= support2) return;
+        const SoilMaterial& mat = materials[body[j]];
+        const double w_ij = kernel.w(std::sqrt(r2)), vol_s = mat.mass / rp[j];
+        const double n_s = mat.seepage.porosity(rp[j]);
+        solid += (1.0 - n_s) * vol_s * w_ij;
+        kappa += seep.beta(mat.seepage, n_s, (vp[i] - vp[j]).norm()) * vol_s * w_ij;
+      });
+      n_i = std::clamp(1.0 - solid, 0.05, 1.0);
+      porosity[i] = n_i;
+      drag[i] = kappa / rp[i];
+    }
+    p[i] = eos_.pressure(rp[i] / n_i);
+    pterm[i] = n_i * p[i] / (rp[i] * rp[i]);
     vol[i] = m / rp[i];
+  }
+
+  if constexpr (kSeepage) {
+    // Soil: its porosity, the pore pressure (the Shepard mean of the water around it; 0 where
+    // it is dry) and its drag rate.
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (phase[i] != kSoil) continue;
+      const SoilMaterial& mat = materials[body[i]];
+      const double n_s = mat.seepage.porosity(rp[i]);
+      double w_sum = 0.0, p_sum = 0.0, kappa = 0.0;
+      const Vec<D> xi = x[i];
+      grid_.for_each_neighbour(i, [&](std::size_t j) {
+        if (phase[j] != kWater) return;
+        const double r2 = (xi - x[j]).squaredNorm();
+        if (r2 >= support2) return;
+        const double vw = vol[j] * kernel.w(std::sqrt(r2));
+        w_sum += vw;
+        p_sum += p[j] * vw;
+        kappa += seep.beta(mat.seepage, n_s, (vp[i] - vp[j]).norm()) * vw;
+      });
+      const double ps = w_sum > 0.0 ? p_sum / w_sum : 0.0;
+      p[i] = ps;
+      pterm[i] = (1.0 - n_s) * ps / (rp[i] * rp[i]);
+      porosity[i] = n_s;
+      drag[i] = kappa / rp[i];
+    }
   }
 
   // Adami's sums over the water around particle i (a wall, or soil as a moving wall).
@@ -166,7 +260,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       const Vec<D> xij = xi - x[j];
       const double r2 = xij.squaredNorm();
       if (r2 >= support2) return;
-      sums.add(kernel.w(std::sqrt(r2)), p[j], rp[j], xij, vp[j]);
+      // The true density: under the seepage coupling rp holds the partial density n ρ.
+      sums.add(kernel.w(std::sqrt(r2)), p[j], kSeepage ? rp[j] / porosity[j] : rp[j], xij, vp[j]);
     });
     return sums;
   };
@@ -196,7 +291,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   const physics::SoilWaterInterface coupling{m, w.c0, {w.alpha, 0.0, config_.h}, repulsion, eos_, w.rho0 * g.norm(),
                                              config_.still_water_level};
 
-  if constexpr (Coupled) {
+  if constexpr (kInterface) {
     // Soil particles: the pressure of a wall moving with them (soil_water_coupling.hpp), from
     // their water neighbours and their acceleration at the last evaluation; inside the slide,
     // the hydrostatic pore pressure.
@@ -229,10 +324,22 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       const double r = std::sqrt(r2);
       const double f = kernel.grad_factor(r);
       const Vec<D> vij = vi - vp[j];
-      if constexpr (Coupled) {
+      if constexpr (kInterface) {
         if (phase[j] == kSoil) {
           acc += coupling.water_factor(pi_rho2, pterm[j], rhoi, vij.dot(xij), r2, r, f) * xij;
           rate += physics::continuity_rate<D>(m, vij, xij) * f;
+          return;
+        }
+      }
+      if constexpr (kSeepage) {
+        if (phase[j] == kSoil) {
+          // p∇n and drag (seepage_coupling.hpp); the soil takes no part in the continuity.
+          const SoilMaterial& mat = materials[body[j]];
+          const double vol_s = mat.mass / rp[j];
+          acc += seep.pressure_factor(p[i], rhoi, porosity[j], vol_s, f) * xij;
+          const double beta = seep.beta(mat.seepage, porosity[j], vij.norm());
+          const double relax = physics::SeepageCoupling::relaxation(dt_ * (drag[i] + drag[j]));
+          acc += physics::SeepageCoupling::drag_factor(beta, vol_s, kernel.w(r), rhoi, relax) * vij;
           return;
         }
       }
@@ -243,7 +350,11 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       if (viscous && !laminar) scalar -= m * av.pi(vij.dot(xij), r2, w.c0, 0.5 * (rhoi + rhoj));
       // Continuity sees the wall's own velocity (at rest), not its no-slip dummy velocity.
       rate += physics::continuity_rate<D>(m, wall ? vi : vij, xij) * f;
-      if (diffuse && !wall) rate += ddt.rate(rhoi, rhoj, xi[sph::kVertical] - x[j][sph::kVertical], f, vol[j]);
+      // Density diffusion smooths ρ̄ toward its hydrostatic profile: not inside a slide's pores,
+      // where ρ̄ = n ρ must differ from the open water's.
+      if (diffuse && !wall && (!kSeepage || (porosity[i] >= 1.0 && porosity[j] >= 1.0))) {
+        rate += ddt.rate(rhoi, rhoj, xi[sph::kVertical] - x[j][sph::kVertical], f, vol[j]);
+      }
       acc += (scalar * f) * xij;
       if (viscous && laminar) acc += lam.factor(m, f, r2, rhoi, rhoj) * vij;
       if (wall) acc += repulsion.factor(r) * xij;
@@ -254,7 +365,44 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
 
   if (config_.plan.soil) {
     soil_wall_extrapolation<D>(config_, kernel, store_, grid_, threads);
-    soil_rates<D>(config_, kernel, store_, grid_, dt_, threads, Coupled ? &coupling : nullptr, eval_time_);
+    soil_rates<D>(config_, kernel, store_, grid_, dt_, threads, kInterface ? &coupling : nullptr,
+                  kSeepage ? &config_.seepage : nullptr, eval_time_);
+    if (config_.plan.rigid_free) rigid_body_rates();
+  }
+}
+
+// The freely sliding body's one acceleration (rigid_body_contact.hpp): gravity, the mean of the
+// water's reactions on its particles, and the walls its particles touch. A serial sum in
+// storage order, so the result does not depend on the thread count.
+template <int D>
+void Simulation<D>::rigid_body_rates() {
+  const Vec<D>* x = store_.vec(Field::Position);
+  const Vec<D>* vp = store_.vec(Field::VelocityPred);
+  const Vec<D>* wall_normal = store_.vec(Field::WallNormal);
+  Vec<D>* a = store_.vec(Field::Acceleration);
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  const std::uint8_t* body = store_.u8(Field::Body);
+  const SoilModel& soil = config_.soil;
+  rigid_contact_ = {};
+  Vec<D> water = Vec<D>::Zero(), v = Vec<D>::Zero();
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < store_.size(); ++i) {
+    if (phase[i] != kSoil || !soil.materials[body[i]].free_sliding) continue;
+    const SoilMaterial& mat = soil.materials[body[i]];
+    water += a[i];
+    v = vp[i];
+    ++count;
+    grid_.for_each_neighbour(i, [&](std::size_t j) {
+      if (phase[j] != kWall || !physics::RigidContact<D>::touches(x[i] - x[j], wall_normal[j], config_.dx)) return;
+      const SoilWallContact& wall = soil.walls[body[j]];
+      const double wall_mu = wall.contact == scene::WallContact::FreeSlip ? 0.0 : wall.mu;
+      rigid_contact_.add(wall_normal[j], mat.basal_mu.value_or(wall_mu));
+    });
+  }
+  if (count == 0) return;
+  const Vec<D> acc = rigid_contact_.constrain(Vec<D>(config_.gravity + water / static_cast<double>(count)), v, dt_);
+  for (std::size_t i = 0; i < store_.size(); ++i) {
+    if (phase[i] == kSoil && soil.materials[body[i]].free_sliding) a[i] = acc;
   }
 }
 
@@ -270,6 +418,7 @@ std::optional<Diagnostic> Simulation<D>::step() {
   const Vec<D>* a = store_.vec(Field::Acceleration);
   const double* drho = store_.f64(Field::DensityRate);
   const std::uint8_t* phase = store_.u8(Field::Phase);
+  const std::uint8_t* body = config_.plan.rigid ? store_.u8(Field::Body) : nullptr;
   const double dt = dt_;
   const double half = 0.5 * dt;
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
@@ -296,11 +445,13 @@ std::optional<Diagnostic> Simulation<D>::step() {
     if (!moves(phase[i])) continue;
     v[i] += half * a[i];
     rho[i] += half * drho[i];
+    // A rigid body moves as one: damping some of its particles would tear it.
+    if (phase[i] == kSoil && config_.plan.rigid && config_.soil.materials[body[i]].rigid) continue;
     for (const auto& zone : config_.damping) v[i] *= zone.factor(x[i][0], dt);
   }
   if (config_.plan.soil) kick_soil_stress(half, false);
   time_ += dt;
-  if (config_.plan.rigid) hold_prescribed_velocity();
+  if (config_.plan.rigid) rigid_body_velocity();
   ++step_;
 
   if (config_.sort_interval > 0 && step_ % config_.sort_interval == 0) {
@@ -311,16 +462,18 @@ std::optional<Diagnostic> Simulation<D>::step() {
 }
 
 // A prescribed body's velocity is its keyframes' at the step's end, exactly: the kicks' trapezoid
-// of a piecewise-constant acceleration would drift off it at every keyframe.
+// of a piecewise-constant acceleration would drift off it at every keyframe. A freely sliding
+// body loses the part of its velocity that approaches a wall it touches (a plastic impact).
 template <int D>
-void Simulation<D>::hold_prescribed_velocity() {
+void Simulation<D>::rigid_body_velocity() {
   Vec<D>* v = store_.vec(Field::Velocity);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   const std::uint8_t* body = store_.u8(Field::Body);
   for (std::size_t i = 0; i < store_.size(); ++i) {
     if (phase[i] != kSoil) continue;
     const SoilMaterial& mat = config_.soil.materials[body[i]];
-    if (mat.rigid) v[i] = mat.motion.velocity(time_).template head<D>();
+    if (!mat.rigid) continue;
+    v[i] = mat.free_sliding ? rigid_contact_.project(v[i]) : Vec<D>(mat.motion.velocity(time_).template head<D>());
   }
 }
 
@@ -440,7 +593,10 @@ std::optional<Diagnostic> Simulation<D>::check_and_choose_dt() {
   const double h = config_.h;
   // The fastest signal among the active materials: water's c0, the soil's P-wave speed.
   const double c = std::max(config_.plan.water ? config_.water.c0 : 0.0, config_.plan.soil ? config_.soil.c_max : 0.0);
-  double dt = config_.cfl * h / (c + std::sqrt(v2max));
+  // A scene without a sound speed (a dry rigid slide) steps on at least gravity's √(g h), so
+  // that a body at rest does not stride off into huge steps.
+  const double signal = std::max({c + std::sqrt(v2max), std::sqrt(config_.gravity.norm() * h), 1e-3});
+  double dt = config_.cfl * h / signal;
   if (a2max > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2max)));
   if (config_.water.laminar && config_.water.nu > 0.0) dt = std::min(dt, 0.125 * h * h / config_.water.nu);
   if (config_.plan.bingham) dt = std::min(dt, 0.125 * h * h / config_.soil.nu_max);

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "physics/rigid_body_contact.hpp"
 #include "physics/tait_eos.hpp"
 #include "sim/config.hpp"
 #include "sim/diagnostic.hpp"
@@ -18,6 +19,9 @@
 #include "sph/particle_store.hpp"
 
 namespace landslide::sim {
+
+// Which soil–water coupling an evaluation runs (a template switch: each keeps its plain loops).
+enum class CouplingMode { None, Interface, Seepage };
 
 template <int D>
 class Simulation {
@@ -44,14 +48,16 @@ class Simulation {
   void restore(double time, double dt, std::int64_t step);
 
  private:
-  template <bool Coupled, typename Kernel>
+  template <CouplingMode C, typename Kernel>
   void evaluate(const Kernel& kernel);
   void evaluate_rates();
   std::optional<Diagnostic> check_and_choose_dt();
   Diagnostic diagnose(std::size_t i, std::string quantity, double value, std::string advice) const;
   std::optional<Diagnostic> handle_outside();
   void kick_soil_stress(double half, bool opening);
-  void hold_prescribed_velocity();
+  void start_partial_density();
+  void rigid_body_rates();
+  void rigid_body_velocity();
 
   Config<D> config_;
   physics::TaitEos eos_;
@@ -60,6 +66,7 @@ class Simulation {
   std::size_t fluid_count_ = 0, soil_count_ = 0;
   double time_ = 0.0, dt_ = 0.0;
   double eval_time_ = 0.0;  // the time of the state evaluate_rates() sees (a prescribed body's a(t))
+  physics::RigidContact<D> rigid_contact_;  // the walls a freely sliding body touched at the last evaluation
   std::int64_t step_ = 0;
   std::int64_t outside_ = 0;  // particles outside the grid at the last build
   std::int64_t lost_ = 0;     // water or soil taken out of the run after leaving through the open top

@@ -11,10 +11,13 @@
 //      (+ stress diffusion); for a Bingham slide into its viscous stress 2 μ_eff D', which
 //      advance_stress then combines with the pressure of the new density (the stress rate's
 //      slot carries it),
-//   (a rigid slide skips all of this: it moves by its prescribed keyframes),
+//   (a rigid slide skips all of this: it moves by its prescribed keyframes, or, sliding
+//   freely, gathers only the water's reaction for the body's sum, rigid_body_contact.hpp),
 //   3. with the interface coupling, water neighbours push back on the soil with the reaction
 //      of the force the soil exerts on them as a moving wall, and the pore pressure acts on
-//      the skeleton through soil and wall neighbours (soil_water_coupling.hpp); the soil's
+//      the skeleton through soil and wall neighbours (soil_water_coupling.hpp); with the
+//      seepage coupling, the water's p∇n pull and drag react on the soil, and −∇((1 − n) p)
+//      acts through soil and wall neighbours (seepage_coupling.hpp); either way the soil's
 //      continuity, velocity gradient and stress see soil and walls only.
 // Each particle writes only its own rates (gather, no atomics), so results do not depend on
 // the thread count.
@@ -29,6 +32,7 @@
 #include "physics/drucker_prager.hpp"
 #include "physics/jaumann_rate.hpp"
 #include "physics/soil_wall_contact.hpp"
+#include "physics/seepage_coupling.hpp"
 #include "physics/soil_water_coupling.hpp"
 #include "physics/stress_diffusion.hpp"
 #include "physics/wall_repulsion.hpp"
@@ -77,7 +81,7 @@ void soil_wall_extrapolation(const Config<D>& config, const Kernel& kernel, sph:
 template <int D, typename Kernel>
 void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStore<D>& store,
                 const sph::CellGrid<D>& grid, double dt, int threads,
-                const physics::SoilWaterInterface* coupling, double time) {
+                const physics::SoilWaterInterface* coupling, const physics::SeepageCoupling* seepage, double time) {
   using sph::Field;
   using sph::Vec;
   using Grad = Eigen::Matrix<double, D, D>;
@@ -88,6 +92,9 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
   const double* rp = store.f64(Field::DensityPred);
   const double* sp = store.f64(Field::StressPred);
   const double* pterm = store.f64(Field::PressureTerm);
+  const double* p = store.f64(Field::Pressure);
+  const double* porosity = store.f64(Field::Porosity);
+  const double* drag = store.f64(Field::DragRate);
   const Vec<D>* vw = store.vec(Field::SoilWallVelocity);
   const Vec<D>* wall_normal = store.vec(Field::WallNormal);
   Vec<D>* a = store.vec(Field::Acceleration);
@@ -119,19 +126,39 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
     if (phase[i] != kSoilPhase) continue;
     const SoilMaterial& mat = soil.materials[body[i]];
     if (mat.rigid) {
-      // Moved by its keyframes; its acceleration feeds the water's p̂ on it (moving wall).
-      a[i] = mat.motion.acceleration(time).template head<D>();
       drho[i] = 0.0;
       for (int c = 0; c < K; ++c) ds[i * K + c] = 0.0;
       dep[i] = 0.0;
+      if (!mat.free_sliding) {
+        // Moved by its keyframes; its acceleration feeds the water's p̂ on it (moving wall).
+        a[i] = mat.motion.acceleration(time).template head<D>();
+        continue;
+      }
+      // Sliding freely: only the water's reaction here; the body's gravity and wall contact
+      // come with the sum over its particles (rigid_body_contact.hpp).
+      Vec<D> acc = Vec<D>::Zero();
+      if (coupling) {
+        grid.for_each_neighbour(i, [&](std::size_t j) {
+          if (phase[j] != kWaterPhase) return;
+          const Vec<D> xij = x[i] - x[j];
+          const double r2 = xij.squaredNorm();
+          if (r2 >= support2) return;
+          const double r = std::sqrt(r2);
+          const double factor =
+              coupling->water_factor(pterm[j], pterm[i], rp[j], (vp[i] - vp[j]).dot(xij), r2, r, kernel.grad_factor(r));
+          acc += (coupling->water_mass / mat.mass * factor) * xij;
+        });
+      }
+      a[i] = acc;
       continue;
     }
     const physics::StressDiffusion<D> diffusion{mat.bingham ? 0.0 : 2.0 * soil.zeta * h * mat.c_p, h};
     // The pore pressure loads a soil skeleton; a Bingham slide's stress is already total.
     const physics::SoilWaterInterface* pore = mat.bingham ? nullptr : coupling;
     // The geostatic gradient the diffusion leaves alone: the buoyant unit weight under water.
-    const bool submerged = coupling && x[i][sph::kVertical] < coupling->level;
-    const double unit_weight = (mat.rho0 - (submerged ? coupling->eos.rho0 : 0.0)) * g_norm;
+    const bool submerged = coupling ? x[i][sph::kVertical] < coupling->level : (seepage && p[i] > 0.0);
+    const double rho_w = coupling ? coupling->eos.rho0 : (seepage ? (1.0 - porosity[i]) * seepage->rho_w : 0.0);
+    const double unit_weight = (mat.rho0 - (submerged ? rho_w : 0.0)) * g_norm;
     const Vec<D> xi = x[i];
     const Vec<D> vi = vp[i];
     const double rhoi = rp[i];
@@ -147,12 +174,24 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
     grid.for_each_neighbour(i, [&](std::size_t j) {
       if (j == i) return;
       const std::uint8_t pj = phase[j];
-      if (pj != kSoilPhase && pj != kWallPhase && !(coupling && pj == kWaterPhase)) return;
+      if (pj != kSoilPhase && pj != kWallPhase && !((coupling || seepage) && pj == kWaterPhase)) return;
       const Vec<D> xij = xi - x[j];
       const double r2 = xij.squaredNorm();
       if (r2 >= support2) return;
       const double r = std::sqrt(r2);
       const double f = kernel.grad_factor(r);
+      if (pj == kWaterPhase && seepage) {
+        // The reaction of the water's p∇n pull and drag (seepage_coupling.hpp): water j is
+        // accelerated by pf x_ji + df v_ji, so this particle by −(m_w/mₛ) times that.
+        const Vec<D> vij = vi - vp[j];
+        const double vol_i = mat.mass / rhoi;
+        const double pf = seepage->pressure_factor(p[j], rp[j], porosity[i], vol_i, f);
+        const double beta = seepage->beta(mat.seepage, porosity[i], vij.norm());
+        const double relax = physics::SeepageCoupling::relaxation(dt * (drag[i] + drag[j]));
+        const double df = physics::SeepageCoupling::drag_factor(beta, vol_i, kernel.w(r), rp[j], relax);
+        acc += (seepage->water_mass / mat.mass) * (pf * xij + df * vij);
+        return;
+      }
       if (pj == kWaterPhase) {
         // The reaction of the water's acceleration x_ji · factor, on the soil's mass.
         const double factor = coupling->water_factor(pterm[j], pterm[i], rp[j], (vi - vp[j]).dot(xij), r2, r, f);
@@ -176,6 +215,7 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
         rate += physics::continuity_rate<D>(mj.mass, vij, grad_w);
         grad_v -= vol_j * vij * grad_w.transpose();
         if (pore) acc += pore->pore_factor(pterm[i], pterm[j], f, mat.mass) * xij;
+        if (seepage) acc -= (mj.mass * (pterm[i] + pterm[j]) * f) * xij;  // −∇((1 − n) p)/ρ̄ₛ
         if (diffusion.coefficient > 0.0) {
           const double geo = unit_weight * (xi[sph::kVertical] - x[j][sph::kVertical]);
           diffusion.add(diffusion_rate, si, sj, geo, mat.k0, f, r, vol_j);
@@ -191,6 +231,7 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
       rate += physics::continuity_rate<D>(m, vi, grad_w);  // the wall itself is at rest
       acc += repulsion.factor(r) * xij;
       if (pore) acc += pore->pore_factor(pterm[i], pore->pore_term(x[j][sph::kVertical]), f, m) * xij;
+      if (seepage) acc -= (m * (pterm[i] + (1.0 - porosity[i]) * p[j] * inv_rho2_i) * f) * xij;
       const Vec<D> vij = vi - vw[j];
       if (contact.contact == scene::WallContact::NoSlip) {
         // No-slip: the mirrored velocity enters the velocity gradient and the viscosity whole

@@ -45,6 +45,8 @@ enum class Field : std::uint8_t {
   SoilWallVelocity,// dummy velocity a wall particle shows the soil (no-slip), per evaluation
   ArtificialStress,// Monaghan–Gray R (packed like σ), per evaluation, cohesive soil only
   WallNormal,      // wall particles: unit normal of their wall, out of the solid
+  Porosity,        // seepage coupling: n seen by water, the skeleton's for soil, per evaluation
+  DragRate,        // seepage coupling: κ, the sum of a particle's drag rates, 1/s, per evaluation
   Count
 };
 
@@ -86,6 +88,8 @@ inline constexpr std::array<FieldSpec, kFieldCount> kFieldTable{{
     {Field::SoilWallVelocity, "soil_wall_velocity", ScalarType::F64, 0, false, false, FieldGroup::Soil},
     {Field::ArtificialStress, "artificial_stress", ScalarType::F64, kStressTensor, false, false, FieldGroup::Soil},
     {Field::WallNormal, "wall_normal", ScalarType::F64, 0, false, true, FieldGroup::Soil},
+    {Field::Porosity, "porosity", ScalarType::F64, 1, false, false, FieldGroup::Soil},
+    {Field::DragRate, "drag_rate", ScalarType::F64, 1, false, false, FieldGroup::Soil},
 }};
 
 constexpr const FieldSpec& spec(Field f) { return kFieldTable[static_cast<std::size_t>(f)]; }

@@ -1,9 +1,16 @@
 #pragma once
 // Heller & Hager's prediction for the bundled fast slide (scenes/fast_slide_subaerial.yaml):
 // 0.8 m × 0.15 m of granulate (1620 kg/m³, porosity 0.39) on a 45° ramp into h = 0.3 m, meeting
-// the water at `speed`.
+// the water at `speed`; the impact speed they would take for a launch speed; and the crest a
+// run makes, measured as bench/heller_hager.py does.
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
+#include <vector>
 
+#include "scene_run.hpp"
 #include "screening/heller_hager.hpp"
 
 namespace landslide::testing {
@@ -19,6 +26,37 @@ inline screening::Screening fast_slide_formula(double speed) {
   in.channel_width = 1.0;
   in.porosity = 0.39;
   return screening::screen(in);
+}
+
+// The largest crest over the gauges after a running median over `width` samples: splash
+// crossing a gauge for a sample or two (a 0.9 m "crest" in 0.3 m of water at 6.6 m/s impact)
+// is not the wave, whose crest lasts 0.2 s and more (bench/heller_hager.py does the same).
+inline double filtered_max_crest(const SceneRun& r, const std::vector<std::string>& gauges, int width) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (const auto& name : gauges) {
+    const auto& s = r.series(name);
+    const int n = static_cast<int>(s.values.size());
+    for (int i = 0; i < n; ++i) {
+      std::vector<double> window;
+      for (int k = std::max(0, i - width / 2); k <= std::min(n - 1, i + width / 2); ++k) {
+        if (std::isfinite(s.values[k])) window.push_back(s.values[k]);
+      }
+      if (window.empty()) continue;
+      std::nth_element(window.begin(), window.begin() + window.size() / 2, window.end());
+      best = std::max(best, window[window.size() / 2]);
+    }
+  }
+  return best;
+}
+
+// The scene's slide (0.8 m × 0.15 m, its lower edge 0.4728 m up the 45° ramp from the
+// shoreline) reaches the still-water level with its centroid at Heller & Hager's V_s: the
+// launch speed plus the drop with the bed's 24° friction.
+inline double impact_speed(double launch) {
+  const double drop = (0.4728 + 0.4 + 0.075) / std::numbers::sqrt2;
+  const double slope = std::numbers::pi / 4.0;
+  const double bed = 24.0 * std::numbers::pi / 180.0;
+  return std::sqrt(launch * launch + 2.0 * 9.81 * drop * (1.0 - std::tan(bed) / std::tan(slope)));
 }
 
 }  // namespace landslide::testing

@@ -106,6 +106,17 @@ TEST(Checkpoint, ResumedCoupledRunEqualsContinuousRunBitForBit) {
   expect_resume_bit_for_bit("scenes/fast_slide_subaerial.yaml", kCoarseFastSlide, 0.15, "g1", "checkpoint_coupled");
 }
 
+// The seepage coupling's porosity, drag rates and pore pressure are recomputed at every
+// evaluation; its partial densities are state. Its water enters the slide from t ≈ 0.11 s.
+const std::vector<std::string> kCoarseSeepageFastSlide = {
+    "resolution.dx=0.04", "run.end_time=0.2", "run.output_interval=0", "numerics.coupling=COUPLING_SEEPAGE",
+    "slides[0].drucker_prager.porosity=0.39", "slides[0].drucker_prager.grain_diameter=0.004"};
+
+TEST(Checkpoint, ResumedSeepageRunEqualsContinuousRunBitForBit) {
+  expect_resume_bit_for_bit("scenes/fast_slide_subaerial.yaml", kCoarseSeepageFastSlide, 0.15, "g1",
+                            "checkpoint_seepage");
+}
+
 TEST(Checkpoint, RefusesAnotherScenario) {
   const fs::path dir = temp_dir("checkpoint_other");
   auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
@@ -133,6 +144,21 @@ TEST(Determinism, SoilIsIdenticalOnOneAndTwoThreads) {
 TEST(Determinism, CoupledRunIsIdenticalOnOneAndTwoThreads) {
   const auto one = run_scene("scenes/fast_slide_subaerial.yaml", kCoarseFastSlide, 1);
   const auto two = run_scene("scenes/fast_slide_subaerial.yaml", kCoarseFastSlide, 2);
+  expect_identical_state(*one.sim, *two.sim);
+}
+
+TEST(Determinism, SeepageRunIsIdenticalOnOneAndTwoThreads) {
+  const auto one = run_scene("scenes/fast_slide_subaerial.yaml", kCoarseSeepageFastSlide, 1);
+  const auto two = run_scene("scenes/fast_slide_subaerial.yaml", kCoarseSeepageFastSlide, 2);
+  expect_identical_state(*one.sim, *two.sim);
+}
+
+// The freely sliding body sums its particles' water reactions serially, in storage order.
+TEST(Determinism, FreelySlidingRigidBodyIsIdenticalOnOneAndTwoThreads) {
+  const std::vector<std::string> short_run = {"resolution.dx=0.04", "run.end_time=0.1",
+                                              "slides[0].rigid.density=2000"};
+  const auto one = run_scene("tests/scenes/rigid_block_buoyancy.yaml", short_run, 1);
+  const auto two = run_scene("tests/scenes/rigid_block_buoyancy.yaml", short_run, 2);
   expect_identical_state(*one.sim, *two.sim);
 }
 
