@@ -35,9 +35,19 @@ namespace landslide::physics {
 template <int D>
 struct RigidContact {
   static constexpr int kMaxNormals = 6;
-  std::array<sph::Vec<D>, kMaxNormals> normals{};
+  std::array<sph::Vec<D>, kMaxNormals> normals = [] {
+    std::array<sph::Vec<D>, kMaxNormals> zero;
+    zero.fill(sph::Vec<D>::Zero());
+    return zero;
+  }();
   int count = 0;
   double mu = 0.0;  // the largest friction coefficient among the touching walls
+
+  // Forgets the walls of the last evaluation (no copy of the unused normals' storage).
+  void clear() {
+    count = 0;
+    mu = 0.0;
+  }
 
   // One touching wall particle's normal; normals within ~8° of one already held are the same
   // wall face (a straight wall's particles share their normal).

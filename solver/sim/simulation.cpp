@@ -383,7 +383,7 @@ void Simulation<D>::rigid_body_rates() {
   const std::uint8_t* phase = store_.u8(Field::Phase);
   const std::uint8_t* body = store_.u8(Field::Body);
   const SoilModel& soil = config_.soil;
-  rigid_contact_ = {};
+  rigid_contact_.clear();
   Vec<D> water = Vec<D>::Zero(), v = Vec<D>::Zero();
   std::size_t count = 0;
   for (std::size_t i = 0; i < store_.size(); ++i) {
