@@ -4,9 +4,11 @@ at three resolutions against Heller & Hager (2010), the submerged stable heap, a
 next to the water-only reference case on the same machine in the same run.
 
 a_M is the largest crest over the gauges g2-g4 (1.7-3.7 m past the toe; g1, 0.7 m past it, stands
-in the slide's splash). The formula's inputs are the scene's slide: V_s = 5 m/s, s = 0.15 m,
-0.8 m x 0.15 m of 1620 kg/m3 granulate per metre of width, h = 0.3 m, 45 degrees; Heller & Hager
-report a +-30 % scatter about it. "Inside" counts water particles more than dx inside the slide
+in the slide's splash) after the V7 sweep's 25 ms running median (heller_hager.max_crest; the raw
+maximum is kept too). The formula's inputs are the scene's slide, which is the V7 sweep's base
+slide: V_s = 4.83 m/s (Heller & Hager's centroid estimate from the drop height with the bed's 24
+degrees), s = 0.15 m, 0.8 m x 0.15 m of 1620 kg/m3 granulate per metre of width, h = 0.3 m, 45
+degrees; Heller & Hager report a +-30 % scatter about it. "Inside" counts water particles more than dx inside the slide
 at the end (the soil's share of the kernel sum around them above 0.9; walls count as not soil).
 """
 import json
@@ -25,14 +27,13 @@ REFERENCE = "bench/scenes/dam_break_reference.yaml"
 END = 1.6
 
 
-def heller_hager_amplitude(speed=5.0, thickness=0.15, volume=0.12, density=1620.0, depth=0.3):
-    numbers = hh.impulse_product(speed, thickness, density * volume, depth)
-    return hh.max_amplitude(numbers["P"], depth), numbers["P"]
+# The bundled scene's slide: the same parallelogram, launch and granulate as the sweep's base run.
+SLIDE = hh.Slide("base", launch=4.0, thickness=0.15, length=0.8)
 
 
-def max_crest(result_file, gauges):
-    with h5py.File(result_file, "r") as f:
-        return max(float(np.nanmax(f[f"gauges/{g}/eta"][:])) for g in gauges)
+def heller_hager_amplitude():
+    numbers = hh.impulse_product(SLIDE.kinematic_impact_speed(), SLIDE.thickness, SLIDE.mass_per_width(), SLIDE.depth)
+    return hh.max_amplitude(numbers["P"], SLIDE.depth), numbers["P"]
 
 
 def water_inside_slide(result_file):
@@ -68,13 +69,13 @@ def main():
     for dx in ([0.03, 0.02] if args.quick else [0.03, 0.02, 0.015]):
         s = run_solver(args.solver, SCENE, [f"resolution.dx={dx}", f"run.end_time={END}", f"run.output_interval={END}"],
                        2, work, f"fast_{dx}")
-        a_m = max_crest(s["result_file"], ["g2", "g3", "g4"])
+        a_m, a_m_raw = hh.max_crest(s["result_file"], ["g2", "g3", "g4"])
         inside = water_inside_slide(s["result_file"])
         rows.append({"dx": dx, "depth_over_dx": round(0.3 / dx, 1), "particles": s["particles"]["total"],
                      "water": s["particles"]["water"], "soil": s["particles"]["soil"], "steps": s["steps"],
                      "wall_seconds": s["wall_seconds"], "particle_steps_per_second": s["particle_steps_per_second"],
                      "wall_seconds_per_simulated_second": s["wall_seconds_per_simulated_second"],
-                     "a_m": a_m, "a_m_formula": a_formula, "a_m_error": a_m / a_formula - 1.0, "water_inside": inside})
+                     "a_m": a_m, "a_m_raw": a_m_raw, "a_m_formula": a_formula, "a_m_error": a_m / a_formula - 1.0, "water_inside": inside})
         print(f"V9 dx={dx}: a_M {a_m:.3f} m (Heller & Hager {a_formula:.3f} m, {100 * (a_m / a_formula - 1):+.0f} %), "
               f"{inside} water inside the slide, {s['wall_seconds']:.1f} s, "
               f"{s['particle_steps_per_second'] / 1e6:.2f} M p-steps/s")
@@ -107,16 +108,17 @@ def write_markdown(r, prev):
              "this run) in brackets; speeds compare only between runs on the same machine.", "",
              f"## V9: fast subaerial slide to t = {END} s (2 threads)", "",
              f"Heller & Hager (2010): P = {r['impulse_product']:.2f}, a_M = (4/9) P^(4/5) h = "
-             f"{r['fast_slide'][0]['a_m_formula']:.3f} m, published scatter ±30 %. a_M here: the largest crest at "
-             "g2–g4. Inside: water particles more than Δx inside the slide at the end (target 0).", "",
+             f"{r['fast_slide'][0]['a_m_formula']:.3f} m (V_s = {SLIDE.kinematic_impact_speed():.2f} m/s, the centroid's "
+             "speed at the still-water level from the drop height), published scatter ±30 %. a_M here: the largest "
+             "crest at g2–g4 after a 25 ms running median (raw maximum beside it). Inside: water particles more than Δx inside the slide at the end (target 0).", "",
              "| dx (m) | h/dx | particles (water, soil) | steps | wall (s) | M particle-steps/s | wall s per sim s | "
-             "a_M (m) | error | inside |", "|---|---|---|---|---|---|---|---|---|---|"]
+             "a_M (m) | raw (m) | error | inside |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for i, row in enumerate(r["fast_slide"]):
         lines.append(
             f"| {row['dx']} | {row['depth_over_dx']} | {row['particles']} ({row['water']}, {row['soil']}) | "
             f"{row['steps']} | {row['wall_seconds']:.1f} | {row['particle_steps_per_second'] / 1e6:.2f} "
             f"[{fmt(prev_value(prev, 'fast_slide', i, 'particle_steps_per_second'), 1e6)}] | "
-            f"{row['wall_seconds_per_simulated_second']:.1f} | {row['a_m']:.3f} | {100 * row['a_m_error']:+.0f} % "
+            f"{row['wall_seconds_per_simulated_second']:.1f} | {row['a_m']:.3f} | {row['a_m_raw']:.3f} | {100 * row['a_m_error']:+.0f} % "
             f"[{fmt(prev_value(prev, 'fast_slide', i, 'a_m_error'), 0.01, 0, ' %')}] | {row['water_inside']} |")
     heap = r["heap"]
     lines += ["", "## Submerged stable heap (`tests/scenes/submerged_heap.yaml`, 1 s)", "",

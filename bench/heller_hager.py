@@ -6,12 +6,17 @@ mass per metre of width), a_M/h = (4/9) P^(4/5), published scatter +-30 % (MODEL
 and 5b give the validity box checked here).
 """
 import math
+import os
+import sys
 
 import h5py
 import numpy as np
 import yaml
 
 from bench_results import ROOT
+
+sys.path.insert(0, os.path.join(ROOT, "client", "python"))
+from landslide_client.results import sustained_crest  # noqa: E402
 
 G = 9.81
 RHO_WATER = 1000.0
@@ -112,23 +117,16 @@ def slide_at_impact(result_file, depth):
     return None
 
 
-def running_median(values, width):
-    """The median of each sample's window of `width` samples (odd), shrinking at the ends."""
-    half = width // 2
-    return np.array([np.nanmedian(values[max(0, i - half):i + half + 1]) for i in range(len(values))])
-
-
 def max_crest(result_file, gauges, window_s=0.025):
-    """The largest crest over the gauges, raw and after a running median over window_s: the raw
-    maximum takes splash that crosses a gauge for one or two samples (a blob thrown over g2 reads
-    as a 0.9 m crest in 0.3 m of water), the median keeps any crest lasting longer than half the
-    window (the waves here last 0.2 s and more). Returns (filtered, raw)."""
+    """The largest crest over the gauges, after a running median over window_s
+    (landslide_client's sustained_crest: the raw maximum takes splash that crosses a gauge for one
+    or two samples, a blob thrown over g2 reads as a 0.9 m crest in 0.3 m of water; the waves here
+    last 0.2 s and more) and raw. Returns (filtered, raw)."""
     filtered, raw = -np.inf, -np.inf
     with h5py.File(result_file, "r") as f:
         for g in gauges:
             t = f[f"gauges/{g}/t"][:]
             eta = f[f"gauges/{g}/eta"][:]
-            width = max(1, int(round(window_s / (t[1] - t[0])))) | 1
             raw = max(raw, float(np.nanmax(eta)))
-            filtered = max(filtered, float(np.nanmax(running_median(eta, width))))
+            filtered = max(filtered, sustained_crest(t, eta, window_s))
     return filtered, raw

@@ -61,6 +61,43 @@ def _v7_seepage(v7, v7a):
     return out
 
 
+def _v7_fine(fine, v7, v7a):
+    """The sweep at fine resolution beside the coarse runs of the same coupling."""
+    if not fine:
+        return ["### The sweep at Δx = 1 cm", "", "Not run yet: `bash bench/run.sh report --fine-v7 seepage,interface`.",
+                ""]
+    coarse = {"interface": {r["run"]: r for r in v7["rows"]}, "seepage": {r["run"]: r for r in v7a["rows"]}}
+    couplings = list(fine)
+    first = fine[couplings[0]]["rows"]
+    out = ["### The sweep at Δx = 1 cm", "",
+           f"The same eight slides at Δx = {first[0]['dx']} m (30 particles over the depth, 15 over the base slide's "
+           "thickness), run by `bash bench/run.sh report --fine-v7 " + ",".join(couplings) + "` (kept in "
+           "`fine_v7.json` with the day they ran), beside the coarse runs above.", "",
+           "| run | P | formula (m) | " + " | ".join(f"{c} Δx {coarse[c][first[0]['run']]['dx']} m | {c} Δx "
+                                                  f"{first[0]['dx']} m" for c in couplings) + " |",
+           "|---|---|---|" + "---|---|" * len(couplings)]
+    for r in first:
+        cells = []
+        for c in couplings:
+            fr = next(x for x in fine[c]["rows"] if x["run"] == r["run"])
+            cr = coarse[c][r["run"]]
+            cells.append(f"{cr['a_m']:.3f} ({_pct(cr['a_m_error'])}) | {fr['a_m']:.3f} ({_pct(fr['a_m_error'])})")
+        out.append(f"| {r['run']} | {r['P']:.2f} | {r['a_m_formula']:.3f} | " + " | ".join(cells) + " |")
+    out.append("")
+    for c in couplings:
+        rows = fine[c]["rows"]
+        within = sum(abs(r["a_m_error"]) <= 0.3 for r in rows)
+        mean = sum(r["a_m_error"] for r in rows) / len(rows)
+        mean_coarse = sum(r["a_m_error"] for r in coarse[c].values()) / len(coarse[c])
+        rate = sum(r["particle_steps_per_second"] for r in rows) / len(rows)
+        out.append(f"- {c} coupling at Δx = {rows[0]['dx']} m (run {fine[c]['date']}): within ±30 %: {within} of "
+                   f"{len(rows)}; mean error {_pct(mean)} (coarse {_pct(mean_coarse)}); errors "
+                   f"{_pct(min(r['a_m_error'] for r in rows))} to {_pct(max(r['a_m_error'] for r in rows))}; "
+                   f"log–log slope {fine[c]['trend_slope']:.2f}; {sum(r['wall_seconds'] for r in rows) / 60:.0f} "
+                   f"minutes for the eight runs, {rate / 1e6:.2f} M particle-steps/s on average.")
+    return out + ["", "![V7 sweep, fine against coarse](v7_sweep_fine.png)", ""]
+
+
 def _v7_spread():
     """The chance in one run's a_M, from bench/v7_spread.py's results where they exist."""
     lines = []
@@ -144,14 +181,15 @@ def _fine(rows):
     if not rows:
         return ["## Fine resolution", "", "Not run yet: `bash bench/run.sh report --fine`.", ""]
     out = ["## Fine resolution", "",
-           "Both paper cases as bundled (Δx = 1 cm) to their end times, run by `bash bench/run.sh report --fine` "
-           "(kept in `fine_runs.json` with the day they ran). Inside: water particles more than Δx inside the "
-           "slide at the end.", "",
-           "| case | Δx (m) | end (s) | status | particles | steps | M particle-steps/s | a_M (m) | inside | run on |",
-           "|---|---|---|---|---|---|---|---|---|---|"]
+           "Both paper cases as bundled (Δx = 1 cm) to their end times, and H1 at the same Δx, run by "
+           "`bash bench/run.sh report --fine` (kept in `fine_runs.json` with the day they ran). Lost: particles "
+           "thrown over a wall's top. Inside: water particles more than Δx inside the slide at the end.", "",
+           "| case | Δx (m) | end (s) | status | particles | lost | steps | M particle-steps/s | a_M (m) | inside | "
+           "run on |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         a_m = f"{r['a_m']:.3f}" if "a_m" in r else "—"
-        out.append(f"| {r['case']} | {r['dx']} | {r['end_time']} | {r['status']} | {r['particles']} | {r['steps']} | "
+        out.append(f"| {r['case']} | {r['dx']} | {r['end_time']} | {r['status']} | {r['particles']} | "
+                   f"{r.get('lost', '—')} | {r['steps']} | "
                    f"{r['particle_steps_per_second'] / 1e6:.2f} | {a_m} | {r['water_inside']} | {r['date']} |")
     return out + [""]
 
@@ -171,6 +209,7 @@ def markdown(report):
         "![V9 snapshots](v9_snapshots.png)", "", "![V9 gauges](v9_gauges.png)", ""]
     lines += _v7(report["v7"])
     lines += _v7_seepage(report["v7"], report["v7_seepage"])
+    lines += _v7_fine(report.get("v7_fine", {}), report["v7"], report["v7_seepage"])
     lines += _v10(report["v10"])
     lines += _slide_models(report["slide_models"])
     lines += _hard(report["hard_cases"])

@@ -18,6 +18,7 @@ import heller_hager as hh  # noqa: E402
 from bench_results import run_scene  # noqa: E402
 
 END = 1.6
+FINE_DX = 0.01  # the fine sweep (validation_report.py --fine-v7)
 SNAPSHOT_INTERVAL = 0.02  # fine enough to catch the front meeting the water at 6 m/s within 12 cm
 GAUGES = ["g2", "g3", "g4"]
 
@@ -83,23 +84,22 @@ def trend_slope(rows):
     return float(np.polyfit(p, a, 1)[0])
 
 
-def plot(rows, path, seepage_rows=None):
-    """a_M/h against P for the sweep; with seepage_rows, the seepage coupling's runs beside the
-    interface coupling's."""
+def plot(groups, path, title):
+    """a_M/h against P, one marker series per (rows, label) in groups, over the formula and its
+    +-30 % band."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    every = rows + (seepage_rows or [])
+    every = [r for rows, _ in groups for r in rows]
     p = np.linspace(0.8 * min(r["P"] for r in every), 1.2 * max(r["P"] for r in every), 50)
     ax.plot(p, 4 / 9 * p ** 0.8, "k-", label="Heller & Hager (2010)")
     ax.fill_between(p, 0.7 * 4 / 9 * p ** 0.8, 1.3 * 4 / 9 * p ** 0.8, color="0.85", label="±30 % scatter")
-    for k, (group, marker, label) in enumerate(((rows, "o", "interface coupling (B)"),
-                                                 (seepage_rows or [], "s", "seepage coupling (A)"))):
-        for i, r in enumerate(group):
-            ax.plot(r["P"], r["a_m"] / r["depth"], marker, color=f"C{k}", label=label if i == 0 else None)
+    for k, (rows, label) in enumerate(groups):
+        for i, r in enumerate(rows):
+            ax.plot(r["P"], r["a_m"] / r["depth"], "os^v"[k % 4], color=f"C{k}", label=label if i == 0 else None)
             ax.annotate(r["run"], (r["P"], r["a_m"] / r["depth"]), textcoords="offset points", xytext=(4, 4),
                         fontsize=7, color=f"C{k}")
     ax.set_xlabel("impulse product P")
     ax.set_ylabel("a_M / h")
-    ax.set_title(f"V7 sweep, Δx = {rows[0]['dx']} m")
+    ax.set_title(title)
     ax.legend(loc="upper left", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)

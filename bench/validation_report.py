@@ -11,6 +11,9 @@ Speed against error also takes in the water, soil and coupled benchmarks' commit
   --reuse    keep runs already in the work directory whose scene is unchanged
   --fine     also run both paper cases to their end at dx = 1 cm (about 30 minutes more); their
              figures are kept in docs/validation/fine_runs.json and shown by later reports too
+  --fine-v7 seepage[,interface]
+             also run the V7 sweep at dx = 1 cm under those couplings (about 70 minutes each); kept
+             in docs/validation/fine_v7.json, one entry per coupling, and shown by later reports too
   --text     only rewrite README.md from the committed report.json (after a change to the text)
 """
 import argparse
@@ -32,14 +35,20 @@ from coupled_bench import water_inside_slide
 OUT = os.path.join(ROOT, "docs", "validation")
 
 
-def hard_cases(solver, work, dx, reuse):
-    """H1 (the fast slide launched at 7 m/s) and H5 (6 cm of water over a slumping heap): the run's
-    status, the water inside the slide and the energy budget."""
+def h1_scene(dx):
+    """H1: the fast slide launched at 7 m/s (it meets the water at about 8 m/s), to t = 1.6 s."""
     with open(f"{ROOT}/scenes/fast_slide_subaerial.yaml") as f:
         h1 = yaml.safe_load(f)
     h1["resolution"]["dx"] = dx
     h1["slides"][0]["initial_velocity"] = {"x": 4.95, "y": -4.95}
     h1["run"].update({"end_time": 1.6, "output_interval": 1.6})
+    return h1
+
+
+def hard_cases(solver, work, dx, reuse):
+    """H1 (the fast slide launched at 7 m/s) and H5 (6 cm of water over a slumping heap): the run's
+    status, the water inside the slide and the energy budget."""
+    h1 = h1_scene(dx)
     with open(f"{ROOT}/tests/scenes/submerged_heap.yaml") as f:
         h5 = yaml.safe_load(f)
     h5["water"]["regions"][0]["box"]["max"]["y"] = 0.26
@@ -94,15 +103,22 @@ def slide_models(solver, work, reuse, elasto_plastic):
 
 
 def fine_runs(solver, work, reuse):
-    """V8 and V9 as bundled (dx = 1 cm) to their end times: do they run stably, at what cost."""
+    """V8 and V9 as bundled (dx = 1 cm) to their end times, and H1 at the same dx: do they run
+    stably, at what cost."""
     rows = []
     for key, scene_path, gauges in (("V8 slow", "scenes/slow_slide_submerged.yaml", None),
-                                    ("V9 fast", "scenes/fast_slide_subaerial.yaml", ["g2", "g3", "g4"])):
-        with open(f"{ROOT}/{scene_path}") as f:
-            scene = yaml.safe_load(f)
+                                    ("V9 fast", "scenes/fast_slide_subaerial.yaml", ["g2", "g3", "g4"]),
+                                    ("H1 fast at 7 m/s", None, ["g2", "g3", "g4"])):
+        if scene_path is None:
+            scene = h1_scene(0.01)
+        else:
+            with open(f"{ROOT}/{scene_path}") as f:
+                scene = yaml.safe_load(f)
         s = run_scene(solver, scene, 2, work, f"fine_{key.split()[0]}", reuse)
-        row = {"case": key, "scene": scene_path, "dx": scene["resolution"]["dx"], "end_time": scene["run"]["end_time"],
-               "status": s["status"], "particles": s["particles"]["total"], "steps": s["steps"],
+        row = {"case": key, "scene": scene_path or "scenes/fast_slide_subaerial.yaml, launched at 7 m/s",
+               "dx": scene["resolution"]["dx"], "end_time": scene["run"]["end_time"],
+               "status": s["status"], "particles": s["particles"]["total"], "lost": s["particles"].get("lost", 0),
+               "steps": s["steps"],
                "wall_seconds": s["wall_seconds"], "particle_steps_per_second": s["particle_steps_per_second"],
                "water_inside": water_inside_slide(s["result_file"]),
                "date": datetime.datetime.utcnow().strftime("%Y-%m-%d")}
@@ -114,6 +130,21 @@ def fine_runs(solver, work, reuse):
     with open(os.path.join(OUT, "fine_runs.json"), "w") as f:
         json.dump(rows, f, indent=1)
     return rows
+
+
+def fine_v7(solver, work, reuse, couplings):
+    """The V7 sweep at v7_sweep.FINE_DX under each named coupling, merged into fine_v7.json so that
+    a coupling run on another day keeps its entry."""
+    path = os.path.join(OUT, "fine_v7.json")
+    kept = json.load(open(path)) if os.path.exists(path) else {}
+    for coupling in couplings:
+        rows = v7_sweep.run(solver, work, v7_sweep.FINE_DX, reuse, seepage=coupling == "seepage")
+        kept[coupling] = {"rows": rows, "trend_slope": v7_sweep.trend_slope(rows),
+                          "date": datetime.datetime.utcnow().strftime("%Y-%m-%d")}
+        for r in rows:
+            r.pop("result_file", None)
+    with open(path, "w") as f:
+        json.dump(kept, f, indent=1)
 
 
 def speed_error_points(v7_rows):
@@ -145,6 +176,7 @@ def main():
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--reuse", action="store_true")
     ap.add_argument("--fine", action="store_true")
+    ap.add_argument("--fine-v7", default="", help="couplings, comma-separated: seepage, interface")
     ap.add_argument("--work", default=os.path.join(ROOT, "build", "validation_runs"))
     ap.add_argument("--text", action="store_true")
     args = ap.parse_args()
@@ -156,6 +188,9 @@ def main():
         return
     if not args.solver:
         ap.error("--solver is required (except with --text)")
+    fine_couplings = [c for c in args.fine_v7.split(",") if c]
+    if any(c not in ("seepage", "interface") for c in fine_couplings):
+        ap.error(f"--fine-v7: unknown coupling in {args.fine_v7!r} (seepage, interface)")
     os.makedirs(args.work, exist_ok=True)
     os.makedirs(OUT, exist_ok=True)
     if args.quick:
@@ -167,7 +202,8 @@ def main():
 
     v7_rows = v7_sweep.run(args.solver, args.work, v7_dx, args.reuse)
     v7a_rows = v7_sweep.run(args.solver, args.work, v7_dx, args.reuse, seepage=True)
-    v7_sweep.plot(v7_rows, os.path.join(OUT, "v7_sweep.png"), v7a_rows)
+    v7_sweep.plot([(v7_rows, "interface coupling (B)"), (v7a_rows, "seepage coupling (A)")],
+                  os.path.join(OUT, "v7_sweep.png"), f"V7 sweep, Δx = {v7_dx} m")
     report["v7"] = {"rows": v7_rows, "trend_slope": v7_sweep.trend_slope(v7_rows)}
     report["v7_seepage"] = {"rows": v7a_rows, "trend_slope": v7_sweep.trend_slope(v7a_rows),
                             "material": v7_sweep.SEEPAGE}
@@ -195,6 +231,14 @@ def main():
         fine_runs(args.solver, args.work, args.reuse)
     fine_path = os.path.join(OUT, "fine_runs.json")
     report["fine"] = json.load(open(fine_path)) if os.path.exists(fine_path) else []
+    if fine_couplings:
+        fine_v7(args.solver, args.work, args.reuse, fine_couplings)
+    fine_v7_path = os.path.join(OUT, "fine_v7.json")
+    report["v7_fine"] = json.load(open(fine_v7_path)) if os.path.exists(fine_v7_path) else {}
+    if report["v7_fine"]:
+        v7_sweep.plot([(f["rows"], f"{c} coupling, Δx = {f['rows'][0]['dx']} m") for c, f in report["v7_fine"].items()]
+                      + [(v7a_rows, f"seepage coupling, Δx = {v7_dx} m")],
+                      os.path.join(OUT, "v7_sweep_fine.png"), "V7 sweep: fine against coarse")
     points = speed_error_points(v7_rows)
     figs.speed_vs_error(points, os.path.join(OUT, "speed_vs_error.png"))
     report["speed_vs_error"] = points

@@ -374,6 +374,12 @@ def test_plot_gauges_from_a_result_file_and_from_a_job(client, quick_job, tmp_pa
 
     one = mpimg.imread(plot_gauges(path, tmp_path / "one.png", names=["g2"]))
     assert one.shape[:2] == (300, 800), one.shape
+    # An expected crest adds its line and band (in C1, orange) to the same layout.
+    band = mpimg.imread(plot_gauges(path, tmp_path / "band.png", names=["g2"], expected_crest=(0.0, "a_M", 0.3)))
+    assert band.shape == one.shape
+    orange = (band[..., 0] > 0.9) & (band[..., 1] > 0.4) & (band[..., 1] < 0.6) & (band[..., 2] < 0.2)
+    assert orange.sum() > 100 and not ((one[..., 0] > 0.9) & (one[..., 1] > 0.4) & (one[..., 1] < 0.6)
+                                        & (one[..., 2] < 0.2)).any()
 
     from_job = plot_gauges(quick_job["job"].id, tmp_path / "job.png", client=client)
     img2 = mpimg.imread(from_job)
@@ -392,6 +398,21 @@ def test_plot_gauges_from_a_result_file_and_from_a_job(client, quick_job, tmp_pa
 
     with pytest.raises(KeyError):
         plot_gauges(path, tmp_path / "x.png", names=["g9"])
+
+
+def test_sustained_crest_drops_splash_and_keeps_the_wave():
+    t = np.arange(0.0, 1.0, 0.005)
+    wave = 0.2 * np.exp(-((t - 0.5) / 0.1) ** 2)
+    splash = wave.copy()
+    splash[40:42] = 0.9  # a blob over the gauge for two samples (10 ms)
+    splash[150] = np.nan  # a gap in the record
+    assert results_module.sustained_crest(t, splash) == pytest.approx(0.2, abs=1e-3)
+    assert np.nanmax(splash) == 0.9
+    # A crest lasting longer than half the window survives: 25 ms of 0.9 is a crest.
+    held = wave.copy()
+    held[40:46] = 0.9
+    assert results_module.sustained_crest(t, held) == 0.9
+    assert np.isnan(results_module.sustained_crest(t, np.full_like(t, np.nan)))
 
 
 def test_plot_gauges_computes_the_arrival_like_the_solver():

@@ -60,6 +60,21 @@ def plot_result(path, png, reference=None):
     return png
 
 
+def sustained_crest(t, eta, window_s=0.025):
+    """The largest crest that lasts: the maximum of η after a running median over `window_s`
+    (an odd number of samples, shrinking at the ends). The raw maximum also takes splash that
+    crosses a gauge for a sample or two (a blob thrown over a gauge reads as a crest three times
+    the wave's); the median keeps any crest lasting longer than half the window. NaN when η has
+    no finite sample."""
+    t, eta = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
+    if not np.isfinite(eta).any():
+        return float("nan")
+    width = (max(1, int(round(window_s / (t[1] - t[0])))) if len(t) > 1 else 1) | 1
+    half = width // 2
+    medians = [np.nanmedian(eta[max(0, i - half):i + half + 1]) for i in range(len(eta))]
+    return float(np.nanmax(medians))
+
+
 def _arrival_threshold(dx):
     """The solver's threshold (solver/probes/probe_set.hpp): lattice noise is not an arrival."""
     return 0.25 * dx if dx > 4e-3 else 1e-3
@@ -95,14 +110,15 @@ def _gauges_of_job(job, client):
     return out, "{} ({}): {}".format(j.name or j.id, j.id, state_name(j.state))
 
 
-def plot_gauges(job_or_file, png, client=None, *, names=None):
+def plot_gauges(job_or_file, png, client=None, *, names=None, expected_crest=None):
     """Plots one subplot per wave gauge (η vs t) into `png`; returns the PNG path.
 
     `job_or_file` is a result HDF5 path (read with `read_result`) or a job (id or
     `landslide.v1.Job`) fetched through `client` (default: `Client()` from the environment).
     Each title gives the gauge's position, max crest and arrival time (from the file's
     attributes, or computed from the streamed samples as the solver does). `names` selects and
-    orders gauges.
+    orders gauges. `expected_crest`, a (value in m, label, relative scatter) triple such as a
+    Heller & Hager a_M with its ±30 %, is drawn on every gauge as a dashed line in its band.
     """
     is_file = isinstance(job_or_file, os.PathLike) or (
         isinstance(job_or_file, str) and (os.path.exists(job_or_file) or not job_or_file.startswith("j-")))
@@ -135,6 +151,11 @@ def plot_gauges(job_or_file, png, client=None, *, names=None):
         if arrival is not None and arrival >= 0:
             ax.axvline(arrival, color="0.5", ls=":", lw=1)
         ax.axhline(0.0, color="0.7", lw=0.6)
+        if expected_crest is not None:
+            value, label, scatter = expected_crest
+            ax.axhspan(value * (1 - scatter), value * (1 + scatter), color="C1", alpha=0.15, lw=0)
+            ax.axhline(value, color="C1", ls="--", lw=1, label="{} ±{:.0f} %".format(label, 100 * scatter))
+            ax.legend(fontsize=8, loc="upper right")
         ax.set_ylabel("η (m)")
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t (s)")
