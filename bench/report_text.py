@@ -183,14 +183,16 @@ def _fine(rows):
     out = ["## Fine resolution", "",
            "Both paper cases as bundled (Δx = 1 cm) to their end times, and H1 at the same Δx, run by "
            "`bash bench/run.sh report --fine` (kept in `fine_runs.json` with the day they ran). Lost: particles "
-           "thrown over a wall's top. Inside: water particles more than Δx inside the slide at the end.", "",
+           "thrown over a wall's top. Inside: water particles more than Δx inside the slide at the end. Energy: the "
+           "largest total energy over the initial (bounded: ≤ 1). a_M as in V7 (the fast slide only).", "",
            "| case | Δx (m) | end (s) | status | particles | lost | steps | M particle-steps/s | a_M (m) | inside | "
-           "run on |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+           "E_max/E_0 | run on |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         a_m = f"{r['a_m']:.3f}" if "a_m" in r else "—"
+        energy = f"{r['energy_max_over_initial']:.3f}" if "energy_max_over_initial" in r else "—"
         out.append(f"| {r['case']} | {r['dx']} | {r['end_time']} | {r['status']} | {r['particles']} | "
-                   f"{r.get('lost', '—')} | {r['steps']} | "
-                   f"{r['particle_steps_per_second'] / 1e6:.2f} | {a_m} | {r['water_inside']} | {r['date']} |")
+                   f"{r.get('lost', '—')} | {r['steps']} | {r['particle_steps_per_second'] / 1e6:.2f} | {a_m} | "
+                   f"{r['water_inside']} | {energy} | {r['date']} |")
     return out + [""]
 
 

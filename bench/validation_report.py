@@ -108,7 +108,7 @@ def fine_runs(solver, work, reuse):
     rows = []
     for key, scene_path, gauges in (("V8 slow", "scenes/slow_slide_submerged.yaml", None),
                                     ("V9 fast", "scenes/fast_slide_subaerial.yaml", ["g2", "g3", "g4"]),
-                                    ("H1 fast at 7 m/s", None, ["g2", "g3", "g4"])):
+                                    ("H1 fast at 7 m/s", None, None)):
         if scene_path is None:
             scene = h1_scene(0.01)
         else:
@@ -122,6 +122,10 @@ def fine_runs(solver, work, reuse):
                "wall_seconds": s["wall_seconds"], "particle_steps_per_second": s["particle_steps_per_second"],
                "water_inside": water_inside_slide(s["result_file"]),
                "date": datetime.datetime.utcnow().strftime("%Y-%m-%d")}
+        with h5py.File(s["result_file"], "r") as f:
+            if "probes/energy" in f:
+                total = f["probes/energy/value"][:, 2]  # columns kinetic, potential, total
+                row["energy_max_over_initial"] = float(np.max(total) / total[0])
         if gauges:
             import heller_hager
             row["a_m"] = heller_hager.max_crest(s["result_file"], gauges)[0]
@@ -147,8 +151,9 @@ def fine_v7(solver, work, reuse, couplings):
         json.dump(kept, f, indent=1)
 
 
-def speed_error_points(v7_rows):
-    """Every benchmarked case's (wall seconds per simulated second, error) from bench/results/."""
+def speed_error_points(v7_rows, v7_seepage_rows, v7_fine):
+    """Every benchmarked case's (wall seconds per simulated second, error) from bench/results/, and
+    the V7 sweep's runs, coarse and fine."""
     points = []
 
     def load(name):
@@ -164,9 +169,11 @@ def speed_error_points(v7_rows):
     for r in load("coupled_bench.json").get("fast_slide", []):
         points.append({"case": "V9 fast slide a_M", "label": f"dx {r['dx']}",
                        "wall_per_sim_s": r["wall_seconds_per_simulated_second"], "error": r["a_m_error"]})
-    for r in v7_rows:
-        points.append({"case": "V7 sweep a_M", "label": r["run"], "wall_per_sim_s": r["wall_seconds"] / v7_sweep.END,
-                       "error": r["a_m_error"]})
+    groups = [("interface", v7_rows), ("seepage", v7_seepage_rows)] + [(c, f["rows"]) for c, f in v7_fine.items()]
+    for coupling, rows in groups:
+        for r in rows:
+            points.append({"case": f"V7 sweep a_M ({coupling}, Δx {r['dx']})", "label": r["run"],
+                           "wall_per_sim_s": r["wall_seconds"] / v7_sweep.END, "error": r["a_m_error"]})
     return points
 
 
@@ -239,7 +246,7 @@ def main():
         v7_sweep.plot([(f["rows"], f"{c} coupling, Δx = {f['rows'][0]['dx']} m") for c, f in report["v7_fine"].items()]
                       + [(v7a_rows, f"seepage coupling, Δx = {v7_dx} m")],
                       os.path.join(OUT, "v7_sweep_fine.png"), "V7 sweep: fine against coarse")
-    points = speed_error_points(v7_rows)
+    points = speed_error_points(v7_rows, v7a_rows, report["v7_fine"])
     figs.speed_vs_error(points, os.path.join(OUT, "speed_vs_error.png"))
     report["speed_vs_error"] = points
 
