@@ -130,3 +130,18 @@ def max_crest(result_file, gauges, window_s=0.025):
             raw = max(raw, float(np.nanmax(eta)))
             filtered = max(filtered, sustained_crest(t, eta, window_s))
     return filtered, raw
+
+
+def crests_cut_off(result_file, gauges, a_m, window_s=0.025):
+    """The gauges whose crest had not passed when the run ended (the last sample still within 2 %
+    of the gauge's largest crest) and might still have outgrown a_M (that crest already above
+    half of it): where a longer run could only raise a_M."""
+    cut = []
+    with h5py.File(result_file, "r") as f:
+        for g in gauges:
+            t = f[f"gauges/{g}/t"][:]
+            eta = f[f"gauges/{g}/eta"][:]
+            crest = sustained_crest(t, eta, window_s)
+            if crest > 0.5 * a_m and np.isfinite(eta[-1]) and eta[-1] >= 0.98 * crest:
+                cut.append(g)
+    return cut

@@ -12,6 +12,19 @@ def _pct(x):
     return f"{100 * x:+.0f} %"
 
 
+def _cut(r):
+    """A mark on an a_M whose run ended before a crest at a far gauge had passed."""
+    return "†" if r.get("crest_cut_off_at") else ""
+
+
+def _cut_note(rows):
+    cut = [f"{r['run']} ({', '.join(r['crest_cut_off_at'])})" for r in rows if r.get("crest_cut_off_at")]
+    if not cut:
+        return []
+    return [f"† The run ended at t = {v7_sweep.END} s before a crest above half its a_M had passed a far gauge: "
+            f"{'; '.join(cut)}. A longer run could only raise that a_M.", ""]
+
+
 def _v7(v7):
     rows = v7["rows"]
     within = sum(abs(r["a_m_error"]) <= 0.3 for r in rows)
@@ -31,9 +44,10 @@ def _v7(v7):
         flag = f" (outside: {', '.join(r['outside_validity'])})" if r["outside_validity"] else ""
         out.append(f"| {r['run']}{flag} | {r['launch']} | {r['thickness']} | {r['length']} | {r['depth']} | "
                    f"{r['impact_speed']:.2f} | {r['front_contact_speed']:.2f} | {r['F']:.2f} | {r['S']:.2f} | "
-                   f"{r['M']:.2f} | {r['P']:.2f} | {r['a_m']:.3f} | {r['a_m_formula']:.3f} | "
+                   f"{r['M']:.2f} | {r['P']:.2f} | {r['a_m']:.3f}{_cut(r)} | {r['a_m_formula']:.3f} | "
                    f"{_pct(r['a_m_error'])} | {_pct(r['a_m_error_front_contact'])} |")
-    out += ["", f"Within ±30 %: {within} of {len(rows)}. The slope of log(a_M/h) against log P over the sweep is "
+    out += [""] + _cut_note(rows)
+    out += [f"Within ±30 %: {within} of {len(rows)}. The slope of log(a_M/h) against log P over the sweep is "
             f"{v7['trend_slope']:.2f} (the formula's is 0.80).", "", "![V7 sweep](v7_sweep.png)", ""]
     return out
 
@@ -50,9 +64,10 @@ def _v7_seepage(v7, v7a):
            "|---|---|---|---|---|---|---|"]
     for r in rows:
         b = by_run[r["run"]]
-        out.append(f"| {r['run']} | {r['P']:.2f} | {b['a_m']:.3f} | {_pct(b['a_m_error'])} | {r['a_m']:.3f} | "
+        out.append(f"| {r['run']} | {r['P']:.2f} | {b['a_m']:.3f}{_cut(b)} | {_pct(b['a_m_error'])} | {r['a_m']:.3f}{_cut(r)} | "
                    f"{_pct(r['a_m_error'])} | {r['a_m_raw']:.3f} |")
-    out += ["", f"Within ±30 %: {within} of {len(rows)} (interface: "
+    out += [""] + _cut_note(rows)
+    out += [f"Within ±30 %: {within} of {len(rows)} (interface: "
             f"{sum(abs(r['a_m_error']) <= 0.3 for r in v7['rows'])}). Log–log slope {v7a['trend_slope']:.2f}. "
             "Mean error over the sweep: "
             f"{_pct(sum(r['a_m_error'] for r in v7['rows']) / len(v7['rows']))} interface, "
@@ -81,9 +96,12 @@ def _v7_fine(fine, v7, v7a):
         for c in couplings:
             fr = next(x for x in fine[c]["rows"] if x["run"] == r["run"])
             cr = coarse[c][r["run"]]
-            cells.append(f"{cr['a_m']:.3f} ({_pct(cr['a_m_error'])}) | {fr['a_m']:.3f} ({_pct(fr['a_m_error'])})")
+            cells.append(f"{cr['a_m']:.3f}{_cut(cr)} ({_pct(cr['a_m_error'])}) | "
+                         f"{fr['a_m']:.3f}{_cut(fr)} ({_pct(fr['a_m_error'])})")
         out.append(f"| {r['run']} | {r['P']:.2f} | {r['a_m_formula']:.3f} | " + " | ".join(cells) + " |")
     out.append("")
+    for c in couplings:
+        out += _cut_note([dict(r, run=f"{r['run']} at Δx {r['dx']} m") for r in fine[c]["rows"]])
     for c in couplings:
         rows = fine[c]["rows"]
         within = sum(abs(r["a_m_error"]) <= 0.3 for r in rows)

@@ -62,10 +62,11 @@ def run(solver, workdir, dx, reuse=False, slides=SLIDES, threads=2, seepage=Fals
         a_formula = hh.max_amplitude(numbers["P"], slide.depth)
         p_front = hh.impulse_product(impact["speed"], slide.thickness, slide.mass_per_width(), slide.depth)["P"]
         a_m, a_m_raw = hh.max_crest(s["result_file"], GAUGES)
+        cut_off = hh.crests_cut_off(s["result_file"], GAUGES, a_m)
         rows.append({"run": slide.name, "launch": slide.launch, "thickness": slide.thickness, "length": slide.length,
                      "depth": slide.depth, "dx": dx, "impact_speed": slide.kinematic_impact_speed(),
                      "front_contact_speed": impact["speed"], **numbers, "P_front_contact": p_front,
-                     "outside_validity": hh.outside_validity(numbers), "a_m": a_m, "a_m_raw": a_m_raw, "a_m_formula": a_formula,
+                     "outside_validity": hh.outside_validity(numbers), "a_m": a_m, "crest_cut_off_at": cut_off, "a_m_raw": a_m_raw, "a_m_formula": a_formula,
                      "a_m_error": a_m / a_formula - 1.0,
                      "a_m_error_front_contact": a_m / hh.max_amplitude(p_front, slide.depth) - 1.0,
                      "particles": s["particles"]["total"],
