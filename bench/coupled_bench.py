@@ -75,7 +75,8 @@ def main():
                      "water": s["particles"]["water"], "soil": s["particles"]["soil"], "steps": s["steps"],
                      "wall_seconds": s["wall_seconds"], "particle_steps_per_second": s["particle_steps_per_second"],
                      "wall_seconds_per_simulated_second": s["wall_seconds_per_simulated_second"],
-                     "a_m": a_m, "a_m_raw": a_m_raw, "a_m_formula": a_formula, "a_m_error": a_m / a_formula - 1.0, "water_inside": inside})
+                     "a_m": a_m, "a_m_raw": a_m_raw, "a_m_formula": a_formula, "a_m_error": a_m / a_formula - 1.0,
+                     "water_inside": inside})
         print(f"V9 dx={dx}: a_M {a_m:.3f} m (Heller & Hager {a_formula:.3f} m, {100 * (a_m / a_formula - 1):+.0f} %), "
               f"{inside} water inside the slide, {s['wall_seconds']:.1f} s, "
               f"{s['particle_steps_per_second'] / 1e6:.2f} M p-steps/s")
@@ -108,9 +109,10 @@ def write_markdown(r, prev):
              "this run) in brackets; speeds compare only between runs on the same machine.", "",
              f"## V9: fast subaerial slide to t = {END} s (2 threads)", "",
              f"Heller & Hager (2010): P = {r['impulse_product']:.2f}, a_M = (4/9) P^(4/5) h = "
-             f"{r['fast_slide'][0]['a_m_formula']:.3f} m (V_s = {SLIDE.kinematic_impact_speed():.2f} m/s, the centroid's "
-             "speed at the still-water level from the drop height), published scatter ±30 %. a_M here: the largest "
-             "crest at g2–g4 after a 25 ms running median (raw maximum beside it). Inside: water particles more than Δx inside the slide at the end (target 0).", "",
+             f"{r['fast_slide'][0]['a_m_formula']:.3f} m (V_s = {SLIDE.kinematic_impact_speed():.2f} m/s, the "
+             "centroid's speed at the still-water level from the drop height), published scatter ±30 %. a_M here: the "
+             "largest crest at g2–g4 after a 25 ms running median (raw maximum beside it). Inside: water particles "
+             "more than Δx inside the slide at the end (target 0).", "",
              "| dx (m) | h/dx | particles (water, soil) | steps | wall (s) | M particle-steps/s | wall s per sim s | "
              "a_M (m) | raw (m) | error | inside |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for i, row in enumerate(r["fast_slide"]):
@@ -118,7 +120,8 @@ def write_markdown(r, prev):
             f"| {row['dx']} | {row['depth_over_dx']} | {row['particles']} ({row['water']}, {row['soil']}) | "
             f"{row['steps']} | {row['wall_seconds']:.1f} | {row['particle_steps_per_second'] / 1e6:.2f} "
             f"[{fmt(prev_value(prev, 'fast_slide', i, 'particle_steps_per_second'), 1e6)}] | "
-            f"{row['wall_seconds_per_simulated_second']:.1f} | {row['a_m']:.3f} | {row['a_m_raw']:.3f} | {100 * row['a_m_error']:+.0f} % "
+            f"{row['wall_seconds_per_simulated_second']:.1f} | {row['a_m']:.3f} | {row['a_m_raw']:.3f} | "
+            f"{100 * row['a_m_error']:+.0f} % "
             f"[{fmt(prev_value(prev, 'fast_slide', i, 'a_m_error'), 0.01, 0, ' %')}] | {row['water_inside']} |")
     heap = r["heap"]
     lines += ["", "## Submerged stable heap (`tests/scenes/submerged_heap.yaml`, 1 s)", "",

@@ -2,9 +2,13 @@
 # Fritz, Hager & Minor (2004) VAW type (cases V9; H1 at the top of the speed range; V7 sweeps it).
 # Reproduces: a 45° ramp meeting a flat channel bottom, h = 0.3 m of still water, and a
 # granular slide 0.8 m long and s = 0.15 m thick (bulk density 1620 kg/m³, φ = 43°, c = 0,
-# bed friction δ = 24°) launched down the ramp at 4 m/s, as the pneumatic generator did; it
-# hits the water at about 5 m/s (F ≈ 2.9, S = 0.5, M ≈ 2.2, inside Heller & Hager's validity
-# box). Gauges downstream record η(t); Heller & Hager (2010) predict a_M/h = (4/9)·P^(4/5).
+# bed friction δ = 24°) launched down the ramp at 4 m/s, as the pneumatic generator did; its
+# centroid reaches the still-water level at about 4.8 m/s (F ≈ 2.8, S = 0.5, M ≈ 2.2, inside
+# Heller & Hager's validity box). Gauges downstream record η(t); Heller & Hager (2010) predict
+# a_M/h = (4/9)·P^(4/5) = 0.244 m. As bundled the slide is impermeable (interface coupling); the
+# V7 sweep meets the formula at this Δx with the granulate permeable, as the main job runs it:
+# --set numerics.coupling=COUPLING_SEEPAGE, slides[0].drucker_prager.porosity=0.39,
+# slides[0].drucker_prager.grain_diameter=0.004 (docs/validation/README.md).
 name: fast_slide_subaerial
 description: Granular slide down a 45° ramp into 0.3 m of water at about 5 m/s (V9).
 dimension: 2
