@@ -64,8 +64,8 @@ def _v7_seepage(v7, v7a):
            "|---|---|---|---|---|---|---|"]
     for r in rows:
         b = by_run[r["run"]]
-        out.append(f"| {r['run']} | {r['P']:.2f} | {b['a_m']:.3f}{_cut(b)} | {_pct(b['a_m_error'])} | {r['a_m']:.3f}{_cut(r)} | "
-                   f"{_pct(r['a_m_error'])} | {r['a_m_raw']:.3f} |")
+        out.append(f"| {r['run']} | {r['P']:.2f} | {b['a_m']:.3f}{_cut(b)} | {_pct(b['a_m_error'])} | "
+                   f"{r['a_m']:.3f}{_cut(r)} | {_pct(r['a_m_error'])} | {r['a_m_raw']:.3f} |")
     out += [""] + _cut_note(rows)
     out += [f"Within ±30 %: {within} of {len(rows)} (interface: "
             f"{sum(abs(r['a_m_error']) <= 0.3 for r in v7['rows'])}). Log–log slope {v7a['trend_slope']:.2f}. "

@@ -45,6 +45,11 @@ def h1_scene(dx):
     return h1
 
 
+def run_date(result_file):
+    """The day a run's result was written (a reused run keeps the day it ran)."""
+    return datetime.datetime.utcfromtimestamp(os.path.getmtime(result_file)).strftime("%Y-%m-%d")
+
+
 def hard_cases(solver, work, dx, reuse):
     """H1 (the fast slide launched at 7 m/s) and H5 (6 cm of water over a slumping heap): the run's
     status, the water inside the slide and the energy budget."""
@@ -121,7 +126,7 @@ def fine_runs(solver, work, reuse):
                "steps": s["steps"],
                "wall_seconds": s["wall_seconds"], "particle_steps_per_second": s["particle_steps_per_second"],
                "water_inside": water_inside_slide(s["result_file"]),
-               "date": datetime.datetime.utcnow().strftime("%Y-%m-%d")}
+               "date": run_date(s["result_file"])}
         with h5py.File(s["result_file"], "r") as f:
             if "probes/energy" in f:
                 total = f["probes/energy/value"][:, 2]  # columns kinetic, potential, total
@@ -144,7 +149,7 @@ def fine_v7(solver, work, reuse, couplings):
     for coupling in couplings:
         rows = v7_sweep.run(solver, work, v7_sweep.FINE_DX, reuse, seepage=coupling == "seepage")
         kept[coupling] = {"rows": rows, "trend_slope": v7_sweep.trend_slope(rows),
-                          "date": datetime.datetime.utcnow().strftime("%Y-%m-%d")}
+                          "date": max(run_date(r["result_file"]) for r in rows)}
         for r in rows:
             r.pop("result_file", None)
     with open(path, "w") as f:
