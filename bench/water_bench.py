@@ -54,7 +54,8 @@ def main():
              ("2 (t <= 0.3 s)", 2, ["run.end_time=0.3"])]
     for label, threads, over in cases[:1] if args.quick else cases:
         s = run_solver(args.solver, "bench/scenes/dam_break_reference.yaml", over, threads, work, f"ref_{threads}_{len(over)}")
-        through[label] = {"threads": threads, "particles": s["particles"]["total"], "steps": s["steps"],
+        through[label] = {"threads": threads, "particles": s["particles"]["total"], "water": s["particles"]["water"],
+                          "steps": s["steps"],
                           "simulated_time": s["simulated_time"], "wall_seconds": s["wall_seconds"],
                           "particle_steps_per_second": s["particle_steps_per_second"],
                           "wall_seconds_per_simulated_second": s["wall_seconds_per_simulated_second"],
@@ -63,25 +64,42 @@ def main():
               f"{s['wall_seconds']:.1f} s wall for {s['simulated_time']:.2f} s simulated")
     report["throughput"] = through
 
-    # (c) Cost vs particle count and (d) memory: the reference case at 4 spacings, short runs.
+    # (c) Cost vs particle count: the reference case at 4 spacings, short runs.
     sizes = []
     for dx in ([0.04, 0.02] if args.quick else [0.04, 0.02, 0.014, 0.01]):
         s = run_solver(args.solver, "bench/scenes/dam_break_reference.yaml", [f"resolution.dx={dx}", "run.end_time=0.1"], 2,
                 work, f"size_{dx}")
         sizes.append({"dx": dx, "particles": s["particles"]["total"], "water": s["particles"]["water"],
                       "particle_steps_per_second": s["particle_steps_per_second"], "max_rss_kb": s["max_rss_kb"]})
-    if len(sizes) >= 2:
-        n = np.array([r["particles"] for r in sizes], float)
-        rss = np.array([r["max_rss_kb"] * 1024.0 for r in sizes])
-        slope, intercept = np.polyfit(n, rss, 1)
-        report["memory"] = {"bytes_per_particle_measured": float(slope), "baseline_bytes": float(intercept)}
     report["sizes"] = sizes
+
+    # (d) Memory: the slope of peak RSS against the particle count, from runs large enough that
+    # the particles dominate the fixed cost (libraries, threads), with a snapshot written at
+    # t = 0 and at the end so that output buffers count too.
+    memory_runs = []
+    for dx in ([0.01, 0.005] if args.quick else [0.005, 0.0035, 0.0025]):
+        s = run_solver(args.solver, "bench/scenes/dam_break_reference.yaml",
+                       [f"resolution.dx={dx}", "run.end_time=0.001", "run.output_interval=0.001"], 2, work, f"memory_{dx}")
+        memory_runs.append({"dx": dx, "particles": s["particles"]["total"], "water": s["particles"]["water"],
+                            "max_rss_kb": s["max_rss_kb"]})
+    rss = np.array([r["max_rss_kb"] * 1024.0 for r in memory_runs])
+    per_particle, baseline = np.polyfit(np.array([r["particles"] for r in memory_runs], float), rss, 1)
+    per_water, _ = np.polyfit(np.array([r["water"] for r in memory_runs], float), rss, 1)
+    ref = sizes[-1]
+    report["memory"] = {"runs": memory_runs, "bytes_per_particle_measured": float(per_particle),
+                        "bytes_per_water_particle_measured": float(per_water), "baseline_bytes": float(baseline),
+                        # In the reference case's own proportions (its walls are 15 % of its particles).
+                        "reference_case_bytes_per_water_particle": float(per_particle) * ref["particles"] / ref["water"]}
 
     with open(os.path.join(RESULTS, "water_bench.json"), "w") as f:
         json.dump(report, f, indent=2)
     write_markdown(report, previous)
     plot(report)
     print("results in bench/results/")
+
+
+def ref_dx(r):
+    return r["sizes"][-1]["dx"] if r.get("sizes") else "?"
 
 
 def fmt(v, scale=1.0, digits=2):
@@ -131,8 +149,18 @@ def write_markdown(r, prev):
         lines.append(f"| {s['dx']} | {s['particles']} | {s['particle_steps_per_second'] / 1e6:.2f} | "
                      f"{s['max_rss_kb'] / 1024:.1f} |")
     if "memory" in r:
-        lines += ["", f"Memory: {r['memory']['bytes_per_particle_measured']:.0f} bytes per particle "
-                      "(slope of peak RSS against particle count)."]
+        m = r["memory"]
+        prev_m = (prev or {}).get("memory", {})
+        lines += ["", "## Memory (reference case, peak RSS, a snapshot written at t = 0 and at the end)", "",
+                  "| dx (m) | particles | water | max RSS (MiB) |", "|---|---|---|---|"]
+        for run in m.get("runs", []):
+            lines.append(f"| {run['dx']} | {run['particles']} | {run['water']} | {run['max_rss_kb'] / 1024:.1f} |")
+        lines += ["", f"Slope of peak RSS: {m['bytes_per_particle_measured']:.0f} bytes per particle "
+                      f"[{fmt(prev_m.get('bytes_per_particle_measured'), 1, 0)}], "
+                      f"{fmt(m.get('bytes_per_water_particle_measured'), 1, 0)} bytes per water particle."]
+        if m.get("reference_case_bytes_per_water_particle"):
+            lines.append(f"In the reference case's proportions (dx = {ref_dx(r)} m, walls included): "
+                         f"{m['reference_case_bytes_per_water_particle']:.0f} bytes per water particle (target 150).")
     with open(os.path.join(RESULTS, "water_bench.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
 

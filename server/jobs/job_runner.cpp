@@ -111,8 +111,7 @@ JobOutcome run_job(const JobLaunch& launch, JobSink& sink) {
   const auto meta = scenefile::run_metadata(scenario, scene, setup.config);
   const double threshold = probes::arrival_threshold(setup.config.dx);
   try {
-    sim::Simulation<2> sim(setup.config, setup.particles);
-    setup.particles = {};
+    sim::Simulation<2> sim(setup.config, std::move(setup.particles));
     probes::ProbeSet<2> probes(setup.config);
     io::RunFiles<2> files((std::filesystem::path(launch.job_dir) / "result.h5").string(), meta);
     JobObserver observer(launch, sink, sim, threshold);

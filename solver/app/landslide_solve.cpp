@@ -113,8 +113,7 @@ int main(int argc, char** argv) {
 
   const auto meta = landslide::scenefile::run_metadata(loaded.scenario, scene, setup.config);
 
-  landslide::sim::Simulation<2> sim(setup.config, setup.particles);
-  setup.particles = {};  // the store holds the particles now; free the setup copy
+  landslide::sim::Simulation<2> sim(setup.config, std::move(setup.particles));
   landslide::probes::ProbeSet<2> probes(setup.config);
   landslide::io::RunFiles<2> files(out_path, meta);
   if (!resume_path.empty()) {

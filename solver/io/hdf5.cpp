@@ -20,7 +20,10 @@ struct SilenceHdf5 {
 };
 const SilenceHdf5 silence;
 
-void write(hid_t parent, const std::string& name, hid_t type, const void* data, std::size_t rows, std::size_t cols) {
+// Writes rows x data_cols values into the first data_cols columns of a rows x cols dataset
+// (cols = 0: a 1-D dataset); the columns beyond them keep the fill value 0.
+void write(hid_t parent, const std::string& name, hid_t type, const void* data, std::size_t rows, std::size_t cols,
+           std::size_t data_cols) {
   const int rank = cols == 0 ? 1 : 2;
   hsize_t dims[2] = {rows, cols};
   H5Handle space(check(H5Screate_simple(rank, dims, nullptr), "create dataspace for " + name), H5Sclose);
@@ -32,10 +35,27 @@ void write(hid_t parent, const std::string& name, hid_t type, const void* data, 
     check_status(H5Pset_shuffle(props.get()), "shuffle " + name);
     check_status(H5Pset_deflate(props.get(), 4), "compress " + name);
   }
+  const bool padded = cols > 0 && data_cols < cols;
+  if (padded) {
+    const double zero = 0.0;
+    check_status(H5Pset_fill_value(props.get(), H5T_NATIVE_DOUBLE, &zero), "set fill value of " + name);
+    check_status(H5Pset_fill_time(props.get(), H5D_FILL_TIME_ALLOC), "set fill time of " + name);
+  }
   H5Handle ds(check(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT),
                     "create dataset " + name),
               H5Dclose);
-  if (rows > 0) check_status(H5Dwrite(ds.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+  if (rows == 0) return;
+  if (!padded) {
+    check_status(H5Dwrite(ds.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+    return;
+  }
+  // Straight from the caller's rows into the leading columns: no padded copy in memory.
+  hsize_t mem_dims[2] = {rows, data_cols};
+  H5Handle mem(check(H5Screate_simple(2, mem_dims, nullptr), "create memory dataspace for " + name), H5Sclose);
+  const hsize_t origin[2] = {0, 0};
+  check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, origin, nullptr, mem_dims, nullptr),
+               "select columns of " + name);
+  check_status(H5Dwrite(ds.get(), type, mem.get(), space.get(), H5P_DEFAULT, data), "write " + name);
 }
 
 }  // namespace
@@ -60,13 +80,17 @@ H5Handle open_group(hid_t parent, const std::string& name) {
 bool exists(hid_t parent, const std::string& path) { return H5Lexists(parent, path.c_str(), H5P_DEFAULT) > 0; }
 
 void write_f64(hid_t parent, const std::string& name, const double* data, std::size_t rows, std::size_t cols) {
-  write(parent, name, H5T_NATIVE_DOUBLE, data, rows, cols);
+  write(parent, name, H5T_NATIVE_DOUBLE, data, rows, cols, cols);
+}
+void write_f64_padded(hid_t parent, const std::string& name, const double* data, std::size_t rows,
+                      std::size_t data_cols, std::size_t cols) {
+  write(parent, name, H5T_NATIVE_DOUBLE, data, rows, cols, data_cols);
 }
 void write_i32(hid_t parent, const std::string& name, const std::int32_t* data, std::size_t rows) {
-  write(parent, name, H5T_NATIVE_INT32, data, rows, 0);
+  write(parent, name, H5T_NATIVE_INT32, data, rows, 0, 0);
 }
 void write_u8(hid_t parent, const std::string& name, const std::uint8_t* data, std::size_t rows) {
-  write(parent, name, H5T_NATIVE_UINT8, data, rows, 0);
+  write(parent, name, H5T_NATIVE_UINT8, data, rows, 0, 0);
 }
 
 std::size_t dataset_rows(hid_t parent, const std::string& name) {

@@ -31,16 +31,6 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
-// ParaView's XDMF reader wants XYZ: pad 2D vectors with z = 0.
-template <int D>
-std::vector<double> as_xyz(const sph::Vec<D>* v, std::size_t n) {
-  std::vector<double> out(3 * n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int a = 0; a < D; ++a) out[3 * i + static_cast<std::size_t>(a)] = v[i][a];
-  }
-  return out;
-}
-
 hid_t mem_type(sph::ScalarType t) {
   switch (t) {
     case sph::ScalarType::F64: return H5T_NATIVE_DOUBLE;
@@ -82,8 +72,8 @@ void RunFiles<D>::snapshot(const sim::Simulation<D>& sim, int index) {
       if (!s.output || !store.has(s.field)) continue;
       const std::string field(s.name);
       if (s.components == 0) {
-        const auto xyz = as_xyz<D>(store.vec(s.field), n);
-        write_f64(g.get(), field, xyz.data(), n, 3);
+        // ParaView's XDMF reader wants XYZ: 2D vectors are stored with z = 0.
+        write_f64_padded(g.get(), field, reinterpret_cast<const double*>(store.vec(s.field)), n, D, 3);
       } else if (s.type == sph::ScalarType::F64) {
         const auto comps = static_cast<std::size_t>(sph::ParticleStore<D>::components(s));
         write_f64(g.get(), field, store.f64(s.field), n, comps > 1 ? comps : 0);

@@ -58,43 +58,51 @@ std::string Diagnostic::message() const {
 }
 
 template <int D>
-Simulation<D>::Simulation(Config<D> config, const InitialParticles<D>& init)
+Simulation<D>::Simulation(Config<D> config, InitialParticles<D>&& init)
     : config_(std::move(config)),
       eos_(config_.water.rho0, config_.water.c0 > 0 ? config_.water.c0 : 1.0),
-      store_(init.size(), config_.plan.soil),
+      store_(init.size(), config_.plan.soil, typename sph::ParticleStore<D>::Deferred{}),
       // Cells of h searched two deep: 5x5 cells hold fewer non-neighbours than 3x3 of 2h.
       grid_(config_.grid_lo, config_.grid_hi, config_.h, init.size(), 2) {
-  Vec<D>* x = store_.vec(Field::Position);
-  Vec<D>* v = store_.vec(Field::Velocity);
-  double* rho = store_.f64(Field::Density);
-  double* p = store_.f64(Field::Pressure);
-  std::uint8_t* phase = store_.u8(Field::Phase);
-  std::uint8_t* flags = store_.u8(Field::Flags);
+  const std::size_t n = init.size();
+  // Each initial field is freed as soon as the store holds it, so the run's peak memory is
+  // the store's, not the store's plus a second copy of the particles.
+  auto take = [&](Field f, auto& from, std::size_t per_particle) {
+    store_.allocate(f);
+    using Vector = std::decay_t<decltype(from)>;
+    if (from.size() == n * per_particle) {
+      std::copy(from.begin(), from.end(), reinterpret_cast<typename Vector::value_type*>(store_.raw(f)));
+    }
+    Vector().swap(from);
+  };
+  take(Field::Position, init.x, 1);
+  take(Field::Velocity, init.v, 1);
+  take(Field::Density, init.rho, 1);
+  take(Field::Pressure, init.p, 1);
+  take(Field::Phase, init.phase, 1);
+  take(Field::Flags, init.flags, 1);
+  if (config_.plan.soil) {
+    constexpr int K = physics::kStressComponents<D>;
+    take(Field::Body, init.body, 1);
+    take(Field::WallNormal, init.wall_normal, 1);
+    take(Field::Stress, init.stress, K);
+    store_.allocate(Field::StressPred);
+    std::copy(store_.f64(Field::Stress), store_.f64(Field::Stress) + n * K, store_.f64(Field::StressPred));
+  }
+  store_.allocate_all();
   std::int32_t* id = store_.i32(Field::Id);
-  for (std::size_t i = 0; i < init.size(); ++i) {
-    x[i] = init.x[i];
-    v[i] = init.v[i];
-    rho[i] = init.rho[i];
-    p[i] = init.p[i];
-    phase[i] = init.phase[i];
-    flags[i] = init.flags[i];
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  for (std::size_t i = 0; i < n; ++i) {
     id[i] = static_cast<std::int32_t>(i);
     if (phase[i] == kWater) ++fluid_count_;
     if (phase[i] == kSoil) ++soil_count_;
   }
-  if (config_.plan.soil) {
-    constexpr int K = physics::kStressComponents<D>;
-    std::copy(init.body.begin(), init.body.end(), store_.u8(Field::Body));
-    if (init.wall_normal.size() == init.size()) {
-      std::copy(init.wall_normal.begin(), init.wall_normal.end(), store_.vec(Field::WallNormal));
-    }
-    if (init.stress.size() == init.size() * K) std::copy(init.stress.begin(), init.stress.end(), store_.f64(Field::Stress));
-    std::copy(store_.f64(Field::Stress), store_.f64(Field::Stress) + init.size() * K, store_.f64(Field::StressPred));
-  }
+  const Vec<D>* v = store_.vec(Field::Velocity);
+  const double* rho = store_.f64(Field::Density);
   if (config_.plan.seepage) start_partial_density();
   // Rates at t = 0, so that the first half kick has them.
-  std::copy(v, v + init.size(), store_.vec(Field::VelocityPred));
-  std::copy(rho, rho + init.size(), store_.f64(Field::DensityPred));
+  std::copy(v, v + n, store_.vec(Field::VelocityPred));
+  std::copy(rho, rho + n, store_.f64(Field::DensityPred));
   evaluate_rates();
   initial_problem_ = check_and_choose_dt();
   if (!initial_problem_ && outside_ > 0) {

@@ -26,7 +26,8 @@ enum class CouplingMode { None, Interface, Seepage };
 template <int D>
 class Simulation {
  public:
-  Simulation(Config<D> config, const InitialParticles<D>& initial);
+  // Takes the initial particles over (and frees them as the store fills).
+  Simulation(Config<D> config, InitialParticles<D>&& initial);
 
   const Config<D>& config() const { return config_; }
   sph::ParticleStore<D>& particles() { return store_; }

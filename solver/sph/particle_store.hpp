@@ -15,13 +15,23 @@ namespace landslide::sph {
 template <int D>
 class ParticleStore {
  public:
-  explicit ParticleStore(std::size_t n, bool soil = false) : n_(n) {
-    for (const FieldSpec& s : kFieldTable) {
-      const auto k = static_cast<std::size_t>(s.field);
-      has_[k] = s.group == FieldGroup::Core || soil;
-      if (has_[k]) data_[k].assign(n * bytes_per_particle(s), std::uint8_t{0});
-    }
+  explicit ParticleStore(std::size_t n, bool soil = false) : ParticleStore(n, soil, Deferred{}) { allocate_all(); }
+
+  // Fields are allocated one by one (allocate), so that a caller filling the store from
+  // another copy of the particles can free that copy field by field: peak memory is then one
+  // copy plus one field, not two copies. Everything must be allocated before a run starts.
+  struct Deferred {};
+  ParticleStore(std::size_t n, bool soil, Deferred) : n_(n) {
+    for (const FieldSpec& s : kFieldTable) has_[static_cast<std::size_t>(s.field)] = s.group == FieldGroup::Core || soil;
     moved_.assign((n + 63) / 64, 0);
+  }
+  // Allocates a field of the run's groups, zeroed; a no-op once it is allocated.
+  void allocate(Field f) {
+    const auto k = static_cast<std::size_t>(f);
+    if (has_[k] && data_[k].empty()) data_[k].assign(n_ * bytes_per_particle(spec(f)), std::uint8_t{0});
+  }
+  void allocate_all() {
+    for (const FieldSpec& s : kFieldTable) allocate(s.field);
   }
 
   std::size_t size() const { return n_; }

@@ -45,7 +45,7 @@ inline SceneRun prepare_scene(const std::string& rel, const std::vector<std::str
   setup.config.threads = threads;
   SceneRun r;
   r.config = setup.config;
-  r.sim = std::make_unique<sim::Simulation<2>>(setup.config, setup.particles);
+  r.sim = std::make_unique<sim::Simulation<2>>(setup.config, std::move(setup.particles));
   r.probes = std::make_unique<probes::ProbeSet<2>>(setup.config);
   return r;
 }

@@ -280,7 +280,7 @@ TEST(ThreeD, SmallDamBreakRunsStably) {
       }
     }
   }
-  sim::Simulation<3> s(c, ip);
+  sim::Simulation<3> s(c, std::move(ip));
   probes::ProbeSet<3> probes(c);
   sim::Observer<3> quiet;
   const auto outcome = sim::run(s, probes, static_cast<sim::Output<3>*>(nullptr), quiet);
