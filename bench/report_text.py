@@ -185,8 +185,9 @@ def _slide_models(rows):
 def _hard(rows):
     out = ["## Hard cases H1 and H5", "",
            "H1: the fast slide launched at 7 m/s (it meets the water at about 8 m/s). H5: 6 cm of water (3Δx) over "
-           "a heap weakened to φ = 10° that slumps. Inside: water particles more than Δx inside the slide at the "
-           "end (target 0). Energy: the largest total energy over the initial (bounded: ≤ 1).", "",
+           "a heap weakened to φ = 10° that slumps. Inside: water particles more than Δx inside the slide "
+           "(soil share of the kernel sum above 0.9, in a full neighbourhood) at the end (target 0). "
+           "Energy: the largest total energy over the initial (bounded: ≤ 1).", "",
            "| case | Δx (m) | status | water particles | lost over a wall | inside | max front speed (m/s) | "
            "E_max/E_0 |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:

@@ -23,13 +23,23 @@ constexpr auto kSoil = static_cast<std::uint8_t>(scene::Phase::Soil);
 // How far water sits inside the slide, as the soil's share of the kernel sum around each water
 // particle (itself left out). On a square lattice a water particle in the first row above a
 // flat soil surface scores 0.32, one that took the place of a surface soil particle 0.68 and
-// one 1.5Δx deep 0.99, so a share above 0.9 means more than Δx inside. Wall particles count as
-// not soil: water caught between the slide and the bed is under the slide, not inside it.
-int water_deeper_than_dx_in_soil(const sim::Simulation<2>& sim, double h) {
+// one 1.5Δx deep 0.99, so a share above 0.9 means more than Δx inside. That reading needs a
+// full neighbourhood: a water drop among a few grains thrown into the air (5 neighbours, where
+// a particle inside anything has about 20) scores the same share but is inside nothing, so the
+// kernel sum must also be at least 3/4 of a full lattice's. Wall particles count as not soil:
+// water caught between the slide and the bed is under the slide, not inside it.
+int water_deeper_than_dx_in_soil(const sim::Simulation<2>& sim, double h, double dx) {
   const auto& store = sim.particles();
   const auto* x = store.vec(sph::Field::Position);
   const auto* phase = store.u8(sph::Field::Phase);
   const physics::CubicSpline<2> kernel(h);
+  double full = 0.0;  // the kernel sum around a particle of a full square lattice, itself left out
+  for (int a = -4; a <= 4; ++a) {
+    for (int b = -4; b <= 4; ++b) {
+      const double r = dx * std::hypot(a, b);
+      if (r > 0.0 && r < 2.0 * h) full += kernel.w(r);
+    }
+  }
   int count = 0;
   for (std::size_t i = 0; i < store.size(); ++i) {
     if (phase[i] != kWater) continue;
@@ -42,7 +52,7 @@ int water_deeper_than_dx_in_soil(const sim::Simulation<2>& sim, double h) {
       all += w;
       if (phase[j] == kSoil) soil += w;
     }
-    if (all > 0.0 && soil > 0.9 * all) ++count;
+    if (all >= 0.75 * full && soil > 0.9 * all) ++count;
   }
   return count;
 }
@@ -86,7 +96,7 @@ TEST(V9FastSlide, CoarseSlideMakesAHellerHagerWaveAndStopsInTheWater) {
 
   // The target is none; the plunge wraps a few water particles into the slide at this
   // resolution (docs/solver.md, Known weaknesses), so the test holds the line at 0.1 %.
-  const int inside = water_deeper_than_dx_in_soil(*r.sim, r.config.h);
+  const int inside = water_deeper_than_dx_in_soil(*r.sim, r.config.h, r.config.dx);
   std::printf("water particles more than dx inside the slide: %d of %zu\n", inside, r.sim->fluid_count());
   EXPECT_LE(inside, static_cast<int>(1e-3 * static_cast<double>(r.sim->fluid_count())));
 }
@@ -108,7 +118,7 @@ TEST(SubmergedSoil, StableHeapStaysPutAndMakesNoWave) {
   }
   const auto& height = r.series("height");
   EXPECT_NEAR(height.values.back(), height.values.front(), 0.25 * r.config.dx);
-  EXPECT_EQ(water_deeper_than_dx_in_soil(*r.sim, r.config.h), 0);
+  EXPECT_EQ(water_deeper_than_dx_in_soil(*r.sim, r.config.h, r.config.dx), 0);
 }
 
 // Total energy (water and soil, kinetic + potential) never rises above its start: the hard
@@ -134,7 +144,7 @@ TEST(H5ThinWaterOverSlide, SlumpingHeapUnderThreeParticlesOfWaterRunsStably) {
   const double drop = height.values.front() - height.values.back();
   std::printf("heap top dropped %.3f m\n", drop);
   EXPECT_GT(drop, r.config.dx);  // it slumps: a slide, not a heap at rest
-  EXPECT_EQ(water_deeper_than_dx_in_soil(*r.sim, r.config.h), 0);
+  EXPECT_EQ(water_deeper_than_dx_in_soil(*r.sim, r.config.h, r.config.dx), 0);
   expect_energy_bounded(r);
 }
 
@@ -150,7 +160,7 @@ TEST(H1FastestSlide, EightMetresPerSecondImpactRunsStably) {
   std::printf("front speed max %.2f m/s, %lld particles left over the top\n", max_of(r.series("front"), 1),
               static_cast<long long>(r.sim->lost_count()));
   EXPECT_GT(max_of(r.series("front"), 1), 6.5);
-  const int inside = water_deeper_than_dx_in_soil(*r.sim, r.config.h);
+  const int inside = water_deeper_than_dx_in_soil(*r.sim, r.config.h, r.config.dx);
   std::printf("water particles more than dx inside the slide: %d of %zu\n", inside, r.sim->fluid_count());
   EXPECT_LE(inside, std::max(1, static_cast<int>(5e-4 * static_cast<double>(r.sim->fluid_count()))));
   expect_energy_bounded(r);
