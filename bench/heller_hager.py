@@ -117,31 +117,31 @@ def slide_at_impact(result_file, depth):
     return None
 
 
-def max_crest(result_file, gauges, window_s=0.025):
-    """The largest crest over the gauges, after a running median over window_s
-    (landslide_client's sustained_crest: the raw maximum takes splash that crosses a gauge for one
-    or two samples, a blob thrown over g2 reads as a 0.9 m crest in 0.3 m of water; the waves here
-    last 0.2 s and more) and raw. Returns (filtered, raw)."""
-    filtered, raw = -np.inf, -np.inf
+def gauge_crests(result_file, gauges, window_s=0.025):
+    """Per gauge: its sustained crest after a running median over window_s (landslide_client's
+    sustained_crest: the raw maximum takes splash that crosses a gauge for one or two samples, a
+    blob thrown over g2 reads as a 0.9 m crest in 0.3 m of water; the waves here last 0.2 s and
+    more), its raw maximum and its last sample."""
+    crests = {}
     with h5py.File(result_file, "r") as f:
         for g in gauges:
             t = f[f"gauges/{g}/t"][:]
             eta = f[f"gauges/{g}/eta"][:]
-            raw = max(raw, float(np.nanmax(eta)))
-            filtered = max(filtered, sustained_crest(t, eta, window_s))
-    return filtered, raw
+            crests[g] = {"sustained": sustained_crest(t, eta, window_s), "raw": float(np.nanmax(eta)),
+                         "last": float(eta[-1])}
+    return crests
 
 
-def crests_cut_off(result_file, gauges, a_m, window_s=0.025):
+def max_crest(result_file, gauges, window_s=0.025, crests=None):
+    """The largest crest over the gauges, sustained and raw (gauge_crests). Returns (filtered, raw)."""
+    crests = crests or gauge_crests(result_file, gauges, window_s)
+    return max(c["sustained"] for c in crests.values()), max(c["raw"] for c in crests.values())
+
+
+def crests_cut_off(result_file, gauges, a_m, window_s=0.025, crests=None):
     """The gauges whose crest had not passed when the run ended (the last sample still within 2 %
     of the gauge's largest crest) and might still have outgrown a_M (that crest already above
     half of it): where a longer run could only raise a_M."""
-    cut = []
-    with h5py.File(result_file, "r") as f:
-        for g in gauges:
-            t = f[f"gauges/{g}/t"][:]
-            eta = f[f"gauges/{g}/eta"][:]
-            crest = sustained_crest(t, eta, window_s)
-            if crest > 0.5 * a_m and np.isfinite(eta[-1]) and eta[-1] >= 0.98 * crest:
-                cut.append(g)
-    return cut
+    crests = crests or gauge_crests(result_file, gauges, window_s)
+    return [g for g, c in crests.items()
+            if c["sustained"] > 0.5 * a_m and np.isfinite(c["last"]) and c["last"] >= 0.98 * c["sustained"]]

@@ -61,8 +61,9 @@ def run(solver, workdir, dx, reuse=False, slides=SLIDES, threads=2, seepage=Fals
                                      slide.depth)
         a_formula = hh.max_amplitude(numbers["P"], slide.depth)
         p_front = hh.impulse_product(impact["speed"], slide.thickness, slide.mass_per_width(), slide.depth)["P"]
-        a_m, a_m_raw = hh.max_crest(s["result_file"], GAUGES)
-        cut_off = hh.crests_cut_off(s["result_file"], GAUGES, a_m)
+        crests = hh.gauge_crests(s["result_file"], GAUGES)
+        a_m, a_m_raw = hh.max_crest(s["result_file"], GAUGES, crests=crests)
+        cut_off = hh.crests_cut_off(s["result_file"], GAUGES, a_m, crests=crests)
         rows.append({"run": slide.name, "launch": slide.launch, "thickness": slide.thickness, "length": slide.length,
                      "depth": slide.depth, "dx": dx, "impact_speed": slide.kinematic_impact_speed(),
                      "front_contact_speed": impact["speed"], **numbers, "P_front_contact": p_front,
