@@ -197,8 +197,8 @@ int watch_job(Connection& conn, const GlobalOptions& global, const std::string& 
   bar.finish();
   if (!global.json && end == v1::JOB_STATE_SUCCEEDED) {
     for (const auto& g : last_summary.gauges()) {
-      std::printf("%-12s max crest %.4g m  min trough %.4g m  arrival %s\n", g.gauge().c_str(), g.max_crest(),
-                  g.min_trough(), g.arrival_time() >= 0 ? (std::to_string(g.arrival_time()).substr(0, 6) + " s").c_str()
+      std::printf("%-12s max crest %.4g m (lasting 25 ms: %.4g m)  min trough %.4g m  arrival %s\n", g.gauge().c_str(),
+                  g.max_crest(), g.sustained_crest(), g.min_trough(), g.arrival_time() >= 0 ? (std::to_string(g.arrival_time()).substr(0, 6) + " s").c_str()
                                                         : "-");
     }
   }

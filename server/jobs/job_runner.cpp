@@ -20,6 +20,7 @@ v1::Summary summary_of(const probes::ProbeSet<2>& probes, double threshold) {
     auto* out = summary.add_gauges();
     out->set_gauge(s.name);
     out->set_max_crest(g.max_crest);
+    out->set_sustained_crest(g.sustained_crest);
     out->set_min_trough(g.min_trough);
     out->set_arrival_time(g.arrival_time);
   }

@@ -235,6 +235,7 @@ void RunFiles<D>::write_result(const sim::Simulation<D>& sim, const probes::Prob
         set_attr(g.get(), "x", s.x);
         const auto sum = probes::ProbeSet<D>::summarise(s, threshold);
         set_attr(g.get(), "max_crest", sum.max_crest);
+        set_attr(g.get(), "sustained_crest", sum.sustained_crest);
         set_attr(g.get(), "min_trough", sum.min_trough);
         set_attr(g.get(), "arrival_time", sum.arrival_time);
         set_attr(g.get(), "arrival_threshold", sum.threshold);

@@ -250,10 +250,34 @@ void ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s, s
   }
 }
 
+double sustained_crest(const Series& gauge, double window) {
+  const auto n = static_cast<std::ptrdiff_t>(gauge.t.size());
+  const double interval = gauge.interval > 0.0 ? gauge.interval : (n > 1 ? gauge.t[1] - gauge.t[0] : 0.0);
+  const auto width = (interval > 0.0 ? std::max<std::ptrdiff_t>(1, std::llround(window / interval)) : 1) | 1;
+  const std::ptrdiff_t half = width / 2;
+  double best = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> finite;
+  finite.reserve(static_cast<std::size_t>(width));
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    finite.clear();
+    for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, k - half); j <= std::min(n - 1, k + half); ++j) {
+      const double eta = gauge.values[static_cast<std::size_t>(j)];
+      if (std::isfinite(eta)) finite.push_back(eta);
+    }
+    if (finite.empty()) continue;
+    std::sort(finite.begin(), finite.end());
+    const std::size_t m = finite.size() / 2;
+    const double median = finite.size() % 2 ? finite[m] : 0.5 * (finite[m - 1] + finite[m]);
+    if (!(median <= best)) best = median;
+  }
+  return best;
+}
+
 template <int D>
 GaugeSummary ProbeSet<D>::summarise(const Series& gauge, double threshold) {
   GaugeSummary sum;
   sum.threshold = threshold;
+  sum.sustained_crest = sustained_crest(gauge);
   bool any = false;
   double base = 0.0;
   for (std::size_t k = 0; k < gauge.t.size(); ++k) {

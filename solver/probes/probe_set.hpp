@@ -11,6 +11,7 @@
 //    the outermost particle), with the front speed (mean u of the soil within 2Δx of it);
 //  * soil kinetic energy ½ Σ m v² over the soil.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -35,10 +36,23 @@ struct Series {
 
 struct GaugeSummary {
   double max_crest = 0.0;     // m above still water
+  double sustained_crest = std::numeric_limits<double>::quiet_NaN();  // m, see sustained_crest()
   double min_trough = 0.0;    // m (negative)
   double arrival_time = -1.0; // s, first |η| above the threshold; −1 if never
   double threshold = 0.0;     // m
 };
+
+// The running median's window for a gauge's sustained crest: splash crossing a gauge lasts a
+// sample or two (a blob thrown over a gauge reads as a crest three times the wave's), the
+// waves of a landslide flume 0.2 s and more.
+inline constexpr double kSustainedCrestWindow = 0.025;  // s
+
+// The largest crest that lasts: the maximum of η after a running median over `window` seconds
+// (an odd number of samples at the gauge's interval, shrinking at the ends, NaN samples left
+// out, the mean of the middle two for an even count), so a crest lasting longer than half the
+// window is kept and a splash is not. NaN when η has no finite sample. The same as the Python
+// client's landslide_client.sustained_crest.
+double sustained_crest(const Series& gauge, double window = kSustainedCrestWindow);
 
 // Arrival threshold of a wave gauge: |η| above a quarter of the particle spacing (and 1 mm),
 // so lattice noise of the surface does not count as the wave's arrival.

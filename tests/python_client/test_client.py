@@ -419,7 +419,8 @@ def test_plot_gauges_computes_the_arrival_like_the_solver():
     t = np.array([0.0, 0.1, 0.2, 0.3])
     eta = np.array([0.01, 0.0105, 0.02, np.nan])
     s = results_module._summarise(t, eta, 0.005)
-    assert s == {"max_crest": 0.02, "min_trough": 0.01, "arrival_time": 0.2}
+    # Samples 0.1 s apart are wider than the 25 ms window: the sustained crest is the raw one.
+    assert s == {"max_crest": 0.02, "sustained_crest": 0.02, "min_trough": 0.01, "arrival_time": 0.2}
     assert results_module._summarise(t, np.array([0.0, 0.001, -0.001, 0.0]), 0.005)["arrival_time"] == -1.0
     assert results_module._arrival_threshold(0.02) == 0.005 and results_module._arrival_threshold(0.002) == 1e-3
 

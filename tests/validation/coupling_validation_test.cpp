@@ -77,7 +77,7 @@ TEST(V9FastSlide, CoarseSlideMakesAHellerHagerWaveAndStopsInTheWater) {
   // bench/results/coupled_bench.md) and ±10 % by chance (bench/v7_spread.py), so the coarse
   // test holds ±50 %: the wave's size, which a coupling that does not push the water misses by far.
   const auto formula = fast_slide_formula(impact_speed(4.0));
-  const double a_m = filtered_max_crest(r, {"g2", "g3", "g4"}, 5);  // 25 ms at the scene's 5 ms sampling
+  const double a_m = filtered_max_crest(r, {"g2", "g3", "g4"});
   std::printf("a_M = %.3f m against Heller & Hager's %.3f m (P = %.2f)\n", a_m, formula.max_amplitude,
               formula.impulse_product);
   EXPECT_NEAR(a_m, formula.max_amplitude, 0.5 * formula.max_amplitude);

@@ -28,24 +28,12 @@ inline screening::Screening fast_slide_formula(double speed) {
   return screening::screen(in);
 }
 
-// The largest crest over the gauges after a running median over `width` samples: splash
+// The largest crest over the gauges that lasts 25 ms (probes::sustained_crest): splash
 // crossing a gauge for a sample or two (a 0.9 m "crest" in 0.3 m of water at 6.6 m/s impact)
-// is not the wave, whose crest lasts 0.2 s and more (bench/heller_hager.py does the same).
-inline double filtered_max_crest(const SceneRun& r, const std::vector<std::string>& gauges, int width) {
+// is not the wave, whose crest lasts 0.2 s and more (the report takes the same).
+inline double filtered_max_crest(const SceneRun& r, const std::vector<std::string>& gauges) {
   double best = -std::numeric_limits<double>::infinity();
-  for (const auto& name : gauges) {
-    const auto& s = r.series(name);
-    const int n = static_cast<int>(s.values.size());
-    for (int i = 0; i < n; ++i) {
-      std::vector<double> window;
-      for (int k = std::max(0, i - width / 2); k <= std::min(n - 1, i + width / 2); ++k) {
-        if (std::isfinite(s.values[k])) window.push_back(s.values[k]);
-      }
-      if (window.empty()) continue;
-      std::nth_element(window.begin(), window.begin() + window.size() / 2, window.end());
-      best = std::max(best, window[window.size() / 2]);
-    }
-  }
+  for (const auto& name : gauges) best = std::max(best, probes::sustained_crest(r.series(name)));
   return best;
 }
 

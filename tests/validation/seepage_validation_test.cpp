@@ -42,7 +42,7 @@ TEST(SeepageFastSlide, PermeableGranulateMakesAHellerHagerWaveAndStops) {
   const auto r = run_scene("scenes/fast_slide_subaerial.yaml", with_seepage(kCoarseFastSlide), 2);
   ASSERT_EQ(r.outcome.status, sim::RunStatus::Completed) << (r.outcome.diagnostic ? r.outcome.diagnostic->message() : "");
   const double formula = fast_slide_formula(impact_speed(4.0)).max_amplitude;
-  const double a_m = filtered_max_crest(r, {"g2", "g3", "g4"}, 5);
+  const double a_m = filtered_max_crest(r, {"g2", "g3", "g4"});
   std::printf("a_M: %.3f m, Heller & Hager %.3f m\n", a_m, formula);
   EXPECT_NEAR(a_m, formula, 0.3 * formula);
   const auto& energy = r.series("soil_energy");

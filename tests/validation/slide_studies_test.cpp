@@ -27,7 +27,7 @@ double simulated_amplitude(double launch) {
                             "slides[0].initial_velocity.y=" + std::to_string(-c)},
                            2);
   EXPECT_EQ(r.outcome.status, sim::RunStatus::Completed) << (r.outcome.diagnostic ? r.outcome.diagnostic->message() : "");
-  return filtered_max_crest(r, {"g2", "g3", "g4"}, 5);  // 25 ms at the scene's 5 ms sampling
+  return filtered_max_crest(r, {"g2", "g3", "g4"});
 }
 
 TEST(V7HellerHagerTrend, FasterSlideMakesTheLargerWaveByTheFormulasFactor) {

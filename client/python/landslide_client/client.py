@@ -302,7 +302,8 @@ def format_event(event):
         parts = []
         for g in event.summary.gauges:
             arrival = "{:.3f} s".format(g.arrival_time) if g.arrival_time >= 0 else "-"
-            parts.append("{} crest {:+.4f} m arrival {}".format(g.gauge, g.max_crest, arrival))
+            parts.append("{} crest {:+.4f} m (lasting 25 ms {:+.4f} m) arrival {}".format(
+                g.gauge, g.max_crest, g.sustained_crest, arrival))
         return "{} summary: {}".format(head, "; ".join(parts))
     return "{} {}".format(head, kind)
 

@@ -81,14 +81,15 @@ def _arrival_threshold(dx):
 
 
 def _summarise(t, eta, threshold):
-    """Max crest, min trough and arrival as the solver computes them (first departure of η from
-    its first finite value by more than `threshold`; −1 when there is none)."""
+    """Max crest, sustained crest, min trough and arrival as the solver computes them (first
+    departure of η from its first finite value by more than `threshold`; −1 when there is none)."""
     finite = np.isfinite(eta)
     if not finite.any():
-        return {"max_crest": float("nan"), "min_trough": float("nan"), "arrival_time": -1.0}
+        return {"max_crest": float("nan"), "sustained_crest": float("nan"), "min_trough": float("nan"),
+                "arrival_time": -1.0}
     e = eta[finite]
     moved = np.nonzero(np.abs(e - e[0]) > threshold)[0]
-    return {"max_crest": float(e.max()), "min_trough": float(e.min()),
+    return {"max_crest": float(e.max()), "sustained_crest": sustained_crest(t, eta), "min_trough": float(e.min()),
             "arrival_time": float(t[finite][moved[0]]) if moved.size else -1.0}
 
 
