@@ -197,9 +197,10 @@ int watch_job(Connection& conn, const GlobalOptions& global, const std::string& 
   bar.finish();
   if (!global.json && end == v1::JOB_STATE_SUCCEEDED) {
     for (const auto& g : last_summary.gauges()) {
+      const std::string arrival =
+          g.arrival_time() >= 0 ? std::to_string(g.arrival_time()).substr(0, 6) + " s" : std::string("-");
       std::printf("%-12s max crest %.4g m (lasting 25 ms: %.4g m)  min trough %.4g m  arrival %s\n", g.gauge().c_str(),
-                  g.max_crest(), g.sustained_crest(), g.min_trough(), g.arrival_time() >= 0 ? (std::to_string(g.arrival_time()).substr(0, 6) + " s").c_str()
-                                                        : "-");
+                  g.max_crest(), g.sustained_crest(), g.min_trough(), arrival.c_str());
     }
   }
   return end == v1::JOB_STATE_SUCCEEDED ? kOk : kJobFailed;

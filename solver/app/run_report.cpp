@@ -53,7 +53,8 @@ std::string summary_json(const sim::Simulation<2>& sim, const probes::ProbeSet<2
     if (!s.gauge) continue;
     const auto g = probes::ProbeSet<2>::summarise(s, threshold);
     o += std::string(first ? "" : ",") + "\"" + s.name + "\":{\"x\":" + num(s.x) + ",\"max_crest\":" +
-         num(g.max_crest) + ",\"sustained_crest\":" + num(g.sustained_crest) + ",\"min_trough\":" + num(g.min_trough) + ",\"arrival_time\":" + num(g.arrival_time) +
+         num(g.max_crest) + ",\"sustained_crest\":" + num(g.sustained_crest) + ",\"min_trough\":" +
+         num(g.min_trough) + ",\"arrival_time\":" + num(g.arrival_time) +
          ",\"samples\":" + std::to_string(s.t.size()) + "}";
     first = false;
   }
@@ -94,7 +95,8 @@ std::string summary_text(const sim::Simulation<2>& sim, const probes::ProbeSet<2
     if (s.gauge) {
       const auto g = probes::ProbeSet<2>::summarise(s, threshold);
       std::snprintf(buf, sizeof buf,
-                    "  gauge %-12s x = %-7.4g max crest %+.4f m (lasting 25 ms: %+.4f m)  min trough %+.4f m  arrival %s\n",
+                    "  gauge %-12s x = %-7.4g max crest %+.4f m (lasting 25 ms: %+.4f m)  min trough %+.4f m"
+                    "  arrival %s\n",
                     s.name.c_str(), s.x, g.max_crest, g.sustained_crest, g.min_trough,
                     g.arrival_time >= 0 ? (num(g.arrival_time) + " s").c_str() : "none");
     } else {
