@@ -54,8 +54,7 @@ def main():
              ("2 (t <= 0.3 s)", 2, ["run.end_time=0.3"])]
     for label, threads, over in cases[:1] if args.quick else cases:
         s = run_solver(args.solver, "bench/scenes/dam_break_reference.yaml", over, threads, work, f"ref_{threads}_{len(over)}")
-        through[label] = {"threads": threads, "particles": s["particles"]["total"], "water": s["particles"]["water"],
-                          "steps": s["steps"],
+        through[label] = {"threads": threads, "particles": s["particles"]["total"], "steps": s["steps"],
                           "simulated_time": s["simulated_time"], "wall_seconds": s["wall_seconds"],
                           "particle_steps_per_second": s["particle_steps_per_second"],
                           "wall_seconds_per_simulated_second": s["wall_seconds_per_simulated_second"],
@@ -89,6 +88,7 @@ def main():
     report["memory"] = {"runs": memory_runs, "bytes_per_particle_measured": float(per_particle),
                         "bytes_per_water_particle_measured": float(per_water), "baseline_bytes": float(baseline),
                         # In the reference case's own proportions (its walls are 15 % of its particles).
+                        "reference_dx": ref["dx"],
                         "reference_case_bytes_per_water_particle": float(per_particle) * ref["particles"] / ref["water"]}
 
     with open(os.path.join(RESULTS, "water_bench.json"), "w") as f:
@@ -96,10 +96,6 @@ def main():
     write_markdown(report, previous)
     plot(report)
     print("results in bench/results/")
-
-
-def ref_dx(r):
-    return r["sizes"][-1]["dx"] if r.get("sizes") else "?"
 
 
 def fmt(v, scale=1.0, digits=2):
@@ -159,7 +155,7 @@ def write_markdown(r, prev):
                       f"[{fmt(prev_m.get('bytes_per_particle_measured'), 1, 0)}], "
                       f"{fmt(m.get('bytes_per_water_particle_measured'), 1, 0)} bytes per water particle."]
         if m.get("reference_case_bytes_per_water_particle"):
-            lines.append(f"In the reference case's proportions (dx = {ref_dx(r)} m, walls included): "
+            lines.append(f"In the reference case's proportions (dx = {m['reference_dx']} m, walls included): "
                          f"{m['reference_case_bytes_per_water_particle']:.0f} bytes per water particle (target 150).")
     with open(os.path.join(RESULTS, "water_bench.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
