@@ -86,6 +86,9 @@ void write_f64_padded(hid_t parent, const std::string& name, const double* data,
                       std::size_t data_cols, std::size_t cols) {
   write(parent, name, H5T_NATIVE_DOUBLE, data, rows, cols, data_cols);
 }
+void write_f32(hid_t parent, const std::string& name, const float* data, std::size_t rows) {
+  write(parent, name, H5T_NATIVE_FLOAT, data, rows, 0, 0);
+}
 void write_i32(hid_t parent, const std::string& name, const std::int32_t* data, std::size_t rows) {
   write(parent, name, H5T_NATIVE_INT32, data, rows, 0, 0);
 }

@@ -49,6 +49,7 @@ void write_f64(hid_t parent, const std::string& name, const double* data, std::s
 // other columns are 0 (2D vectors stored as XYZ), without a padded copy in memory.
 void write_f64_padded(hid_t parent, const std::string& name, const double* data, std::size_t rows,
                       std::size_t data_cols, std::size_t cols);
+void write_f32(hid_t parent, const std::string& name, const float* data, std::size_t rows);
 void write_i32(hid_t parent, const std::string& name, const std::int32_t* data, std::size_t rows);
 void write_u8(hid_t parent, const std::string& name, const std::uint8_t* data, std::size_t rows);
 // Reads a dataset of the expected shape into `out` (bytes = rows * cols * element size).

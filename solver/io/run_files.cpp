@@ -34,6 +34,7 @@ std::string join(const std::vector<std::string>& items) {
 hid_t mem_type(sph::ScalarType t) {
   switch (t) {
     case sph::ScalarType::F64: return H5T_NATIVE_DOUBLE;
+    case sph::ScalarType::F32: return H5T_NATIVE_FLOAT;
     case sph::ScalarType::I32: return H5T_NATIVE_INT32;
     case sph::ScalarType::U8: return H5T_NATIVE_UINT8;
   }
@@ -111,7 +112,8 @@ void RunFiles<D>::write_xdmf() const {
       const int comps = sph::ParticleStore<D>::components(f);
       // A stress tensor is a per-point matrix of its packed components (stress_tensor.hpp).
       const bool matrix = !vector && comps > 1;
-      const char* number = f.type == sph::ScalarType::F64 ? "Float" : (f.type == sph::ScalarType::I32 ? "Int" : "UChar");
+      const bool real = f.type == sph::ScalarType::F64 || f.type == sph::ScalarType::F32;
+      const char* number = real ? "Float" : (f.type == sph::ScalarType::I32 ? "Int" : "UChar");
       const int precision = static_cast<int>(sph::scalar_bytes(f.type));
       const std::string dims = vector ? " 3" : (matrix ? " " + std::to_string(comps) : "");
       x << "    <Attribute Name=\"" << f.name << "\" AttributeType=\""
@@ -147,6 +149,7 @@ void RunFiles<D>::checkpoint(const sim::Simulation<D>& sim, const probes::ProbeS
       const std::size_t elems = store.size() * static_cast<std::size_t>(sph::ParticleStore<D>::components(s));
       const std::string name(s.name);
       if (s.type == sph::ScalarType::F64) write_f64(fields.get(), name, reinterpret_cast<const double*>(store.raw(s.field)), elems);
+      else if (s.type == sph::ScalarType::F32) write_f32(fields.get(), name, reinterpret_cast<const float*>(store.raw(s.field)), elems);
       else if (s.type == sph::ScalarType::I32) write_i32(fields.get(), name, store.i32(s.field), elems);
       else write_u8(fields.get(), name, store.u8(s.field), elems);
     }

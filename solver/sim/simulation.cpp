@@ -167,19 +167,19 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   Vec<D>* vp = store_.vec(Field::VelocityPred);
   double* rp = store_.f64(Field::DensityPred);
   double* p = store_.f64(Field::Pressure);
-  Vec<D>* a = store_.vec(Field::Acceleration);
-  double* drho = store_.f64(Field::DensityRate);
+  sph::VecF<D>* a = store_.vecf(Field::Acceleration);
+  float* drho = store_.f32(Field::DensityRate);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   const std::uint8_t* flags = store_.u8(Field::Flags);
-  double* pterm = store_.f64(Field::PressureTerm);
-  double* vol = store_.f64(Field::Volume);
+  float* pterm = store_.f32(Field::PressureTerm);
+  float* vol = store_.f32(Field::Volume);
   const WaterModel& w = config_.water;
   const double m = w.mass;
   const double support2 = std::pow(Kernel::support * config_.h, 2);
   const Vec<D> g = config_.gravity;
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
 
-  outside_ = grid_.build(x, n);
+  outside_ = grid_.build(x, n, threads);
   const std::uint8_t* body = kSeepage ? store_.u8(Field::Body) : nullptr;
   double* porosity = kSeepage ? store_.f64(Field::Porosity) : nullptr;
   double* drag = kSeepage ? store_.f64(Field::DragRate) : nullptr;
@@ -188,7 +188,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
 
   // Fluid pressure from the predicted density; under the seepage coupling from the true
   // density ρ̄/n, n the porosity the soil leaves the water (seepage_coupling.hpp).
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (phase[i] != kWater) continue;
     double n_i = 1.0;
@@ -210,14 +210,14 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       drag[i] = kappa / rp[i];
     }
     p[i] = eos_.pressure(rp[i] / n_i);
-    pterm[i] = n_i * p[i] / (rp[i] * rp[i]);
-    vol[i] = m / rp[i];
+    pterm[i] = static_cast<float>(n_i * p[i] / (rp[i] * rp[i]));
+    vol[i] = static_cast<float>(m / rp[i]);
   }
 
   if constexpr (kSeepage) {
     // Soil: its porosity, the pore pressure (the Shepard mean of the water around it; 0 where
     // it is dry: it tells the stress diffusion the soil is submerged) and its drag rate.
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
     for (std::size_t i = 0; i < n; ++i) {
       if (phase[i] != kSoil) continue;
       const SoilMaterial& mat = materials[body[i]];
@@ -256,7 +256,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   };
 
   // Walls: pressure, density and (no-slip) velocity extrapolated from the fluid.
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (phase[i] != kWall) continue;
     const physics::AdamiWallSums<D> sums = water_sums(i);
@@ -264,8 +264,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
     const double pw = std::max(0.0, sums.pressure(g));
     p[i] = pw;
     rp[i] = eos_.density(pw);
-    pterm[i] = pw / (rp[i] * rp[i]);
-    vol[i] = m / rp[i];
+    pterm[i] = static_cast<float>(pw / (rp[i] * rp[i]));
+    vol[i] = static_cast<float>(m / rp[i]);
     vp[i] = (flags[i] & sph::kNoSlip) ? sums.no_slip_velocity(Vec<D>::Zero()) : Vec<D>::Zero();
   }
 
@@ -284,19 +284,19 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
     // Soil particles: the pressure of a wall moving with them (soil_water_coupling.hpp), from
     // their water neighbours and their acceleration at the last evaluation; inside the slide,
     // the hydrostatic pore pressure.
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
     for (std::size_t i = 0; i < n; ++i) {
       if (phase[i] != kSoil) continue;
       const physics::AdamiWallSums<D> sums = water_sums(i);
-      const double ps = sums.w_sum > 0.0 ? std::max(0.0, sums.pressure(Vec<D>(g - a[i])))
+      const double ps = sums.w_sum > 0.0 ? std::max(0.0, sums.pressure(Vec<D>(g - a[i].template cast<double>())))
                                          : coupling.pore_pressure(x[i][sph::kVertical]);
       const double rhos = eos_.density(ps);
       p[i] = ps;
-      pterm[i] = ps / (rhos * rhos);
+      pterm[i] = static_cast<float>(ps / (rhos * rhos));
     }
   }
 
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (phase[i] != kWater) continue;
     const Vec<D> xi = x[i];
@@ -348,8 +348,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       if (viscous && laminar) acc += lam.factor(m, f, r2, rhoi, rhoj) * vij;
       if (wall) acc += repulsion.factor(r) * xij;
     });
-    a[i] = acc;
-    drho[i] = rate;
+    a[i] = acc.template cast<float>();
+    drho[i] = static_cast<float>(rate);
   }
 
   if (config_.plan.soil) {
@@ -368,7 +368,7 @@ void Simulation<D>::rigid_body_rates() {
   const Vec<D>* x = store_.vec(Field::Position);
   const Vec<D>* vp = store_.vec(Field::VelocityPred);
   const Vec<D>* wall_normal = store_.vec(Field::WallNormal);
-  Vec<D>* a = store_.vec(Field::Acceleration);
+  sph::VecF<D>* a = store_.vecf(Field::Acceleration);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   const std::uint8_t* body = store_.u8(Field::Body);
   const SoilModel& soil = config_.soil;
@@ -378,7 +378,7 @@ void Simulation<D>::rigid_body_rates() {
   for (std::size_t i = 0; i < store_.size(); ++i) {
     if (phase[i] != kSoil || !soil.materials[body[i]].free_sliding) continue;
     const SoilMaterial& mat = soil.materials[body[i]];
-    water += a[i];
+    water += a[i].template cast<double>();
     v = vp[i];
     ++count;
     grid_.for_each_neighbour(i, [&](std::size_t j) {
@@ -391,7 +391,7 @@ void Simulation<D>::rigid_body_rates() {
   if (count == 0) return;
   const Vec<D> acc = rigid_contact_.constrain(Vec<D>(config_.gravity + water / static_cast<double>(count)), v, dt_);
   for (std::size_t i = 0; i < store_.size(); ++i) {
-    if (phase[i] == kSoil && soil.materials[body[i]].free_sliding) a[i] = acc;
+    if (phase[i] == kSoil && soil.materials[body[i]].free_sliding) a[i] = acc.template cast<float>();
   }
 }
 
@@ -404,8 +404,8 @@ std::optional<Diagnostic> Simulation<D>::step() {
   Vec<D>* vp = store_.vec(Field::VelocityPred);
   double* rho = store_.f64(Field::Density);
   double* rp = store_.f64(Field::DensityPred);
-  const Vec<D>* a = store_.vec(Field::Acceleration);
-  const double* drho = store_.f64(Field::DensityRate);
+  const sph::VecF<D>* a = store_.vecf(Field::Acceleration);
+  const float* drho = store_.f32(Field::DensityRate);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   const std::uint8_t* body = config_.plan.rigid ? store_.u8(Field::Body) : nullptr;
   const double dt = dt_;
@@ -415,10 +415,11 @@ std::optional<Diagnostic> Simulation<D>::step() {
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (!moves(phase[i])) continue;
-    v[i] += half * a[i];
+    const Vec<D> ai = a[i].template cast<double>();
+    v[i] += half * ai;
     rho[i] += half * drho[i];
     x[i] += dt * v[i];
-    vp[i] = v[i] + half * a[i];
+    vp[i] = v[i] + half * ai;
     rp[i] = rho[i] + half * drho[i];
   }
   if (config_.plan.soil) kick_soil_stress(half, true);
@@ -432,7 +433,7 @@ std::optional<Diagnostic> Simulation<D>::step() {
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (!moves(phase[i])) continue;
-    v[i] += half * a[i];
+    v[i] += half * a[i].template cast<double>();
     rho[i] += half * drho[i];
     // A rigid body moves as one: damping some of its particles would tear it.
     if (phase[i] == kSoil && config_.plan.rigid && config_.soil.materials[body[i]].rigid) continue;
@@ -540,7 +541,7 @@ std::optional<Diagnostic> Simulation<D>::check_and_choose_dt() {
   const std::size_t n = store_.size();
   const Vec<D>* x = store_.vec(Field::Position);
   const Vec<D>* v = store_.vec(Field::Velocity);
-  const Vec<D>* a = store_.vec(Field::Acceleration);
+  const sph::VecF<D>* a = store_.vecf(Field::Acceleration);
   const double* rho = store_.f64(Field::Density);
   double* p = store_.f64(Field::Pressure);
   const double* stress = config_.plan.soil ? store_.f64(Field::Stress) : nullptr;
@@ -552,7 +553,7 @@ std::optional<Diagnostic> Simulation<D>::check_and_choose_dt() {
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(max : v2max, a2max) reduction(|| : bad)
   for (std::size_t i = 0; i < n; ++i) {
     if (!moves(phase[i])) continue;
-    const double v2 = v[i].squaredNorm(), a2 = a[i].squaredNorm();
+    const double v2 = v[i].squaredNorm(), a2 = a[i].template cast<double>().squaredNorm();
     // NaN fails every comparison, so a non-finite state shows up as "bad".
     if (!(v2 < config_.speed_limit * config_.speed_limit) || !(a2 < 1e300) || !std::isfinite(rho[i]) ||
         !std::isfinite(x[i].squaredNorm())) {
@@ -574,7 +575,7 @@ std::optional<Diagnostic> Simulation<D>::check_and_choose_dt() {
       if (!std::isfinite(x[i].squaredNorm())) return diagnose(i, "NaN in position", 0.0, "numerical blow-up");
       if (!std::isfinite(v[i].squaredNorm())) return diagnose(i, "NaN in velocity", 0.0, "numerical blow-up");
       if (!std::isfinite(rho[i])) return diagnose(i, "NaN in density", 0.0, "numerical blow-up");
-      if (!(a[i].squaredNorm() < 1e300)) return diagnose(i, "NaN in acceleration", 0.0, "numerical blow-up");
+      if (!(a[i].template cast<double>().squaredNorm() < 1e300)) return diagnose(i, "NaN in acceleration", 0.0, "numerical blow-up");
       if (!(v[i].norm() < config_.speed_limit)) {
         return diagnose(i, "runaway speed", v[i].norm(),
                         "faster than 10 c0: numerical blow-up; try a smaller CFL or a larger sound speed");

@@ -6,7 +6,9 @@
 //   v^{n+1} = v^{n+½} + ½Δt a^{n+1},  ρ^{n+1} = ρ^{n+½} + ½Δt ρ̇^{n+1}.
 // The state at a step boundary (x, v, ρ, a, ρ̇, t, Δt, step) is all a checkpoint needs, so a
 // resumed run repeats the continuous one bit for bit. Each particle gathers its own
-// neighbours in a fixed order, so results do not depend on the thread count either.
+// neighbours in a fixed order, so results do not depend on the thread count either, nor on
+// the schedule: neighbour loops hand out particles in dynamic chunks, because in cell order a
+// static split gives one thread the floor's walls (cheap) and the other the water above.
 #include <cstdint>
 #include <optional>
 #include <vector>

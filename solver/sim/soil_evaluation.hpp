@@ -61,7 +61,7 @@ void soil_wall_extrapolation(const Config<D>& config, const Kernel& kernel, sph:
   Vec<D>* vw = store.vec(Field::SoilWallVelocity);
   const std::uint8_t* phase = store.u8(Field::Phase);
   const double support2 = std::pow(Kernel::support * config.h, 2);
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (phase[i] != kWallPhase) continue;
     physics::SoilWallSums<D> sums;
@@ -91,14 +91,14 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
   const Vec<D>* vp = store.vec(Field::VelocityPred);
   const double* rp = store.f64(Field::DensityPred);
   const double* sp = store.f64(Field::StressPred);
-  const double* pterm = store.f64(Field::PressureTerm);
+  const float* pterm = store.f32(Field::PressureTerm);
   const double* p = store.f64(Field::Pressure);
   const double* porosity = store.f64(Field::Porosity);
   const double* drag = store.f64(Field::DragRate);
   const Vec<D>* vw = store.vec(Field::SoilWallVelocity);
   const Vec<D>* wall_normal = store.vec(Field::WallNormal);
-  Vec<D>* a = store.vec(Field::Acceleration);
-  double* drho = store.f64(Field::DensityRate);
+  sph::VecF<D>* a = store.vecf(Field::Acceleration);
+  float* drho = store.f32(Field::DensityRate);
   double* ds = store.f64(Field::StressRate);
   double* dep = store.f64(Field::PlasticRate);
   const std::uint8_t* phase = store.u8(Field::Phase);
@@ -121,7 +121,7 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
     }
   }
 
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (phase[i] != kSoilPhase) continue;
     const SoilMaterial& mat = soil.materials[body[i]];
@@ -131,7 +131,7 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
       dep[i] = 0.0;
       if (!mat.free_sliding) {
         // Moved by its keyframes; its acceleration feeds the water's p̂ on it (moving wall).
-        a[i] = mat.motion.acceleration(time).template head<D>();
+        a[i] = mat.motion.acceleration(time).template head<D>().template cast<float>();
         continue;
       }
       // Sliding freely: only the water's reaction here; the body's gravity and wall contact
@@ -149,7 +149,7 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
           acc += (coupling->water_mass / mat.mass * factor) * xij;
         });
       }
-      a[i] = acc;
+      a[i] = acc.template cast<float>();
       continue;
     }
     const physics::StressDiffusion<D> diffusion{mat.bingham ? 0.0 : 2.0 * soil.zeta * h * mat.c_p, h};
@@ -267,8 +267,8 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
       const Vec<D> n_hat = f_coulomb / push;
       acc += physics::coulomb_friction<D>(vi - vi.dot(n_hat) * n_hat, push, mu, dt);
     }
-    a[i] = acc;
-    drho[i] = rate;
+    a[i] = acc.template cast<float>();
+    drho[i] = static_cast<float>(rate);
 
     const physics::Tensor3 l = physics::embed_gradient<D>(grad_v);
     const physics::Tensor3 eps_dot = physics::strain_rate(l);

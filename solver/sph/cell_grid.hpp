@@ -48,20 +48,19 @@ class CellGrid {
     return idx;
   }
 
-  // Bins the particles; returns how many are outside the grid (they are parked).
-  std::int64_t build(const Vec<D>* x, std::size_t n) {
-    std::fill(start_.begin(), start_.end(), 0);
+  // Bins the particles; returns how many are outside the grid (they are parked). The cells
+  // are found in parallel (the floors are most of the cost); the counting sort is serial.
+  std::int64_t build(const Vec<D>* x, std::size_t n, int threads = 1) {
     std::int64_t outside = 0;
+    const auto parked_cell = static_cast<std::int32_t>(cell_count());
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : outside)
     for (std::size_t i = 0; i < n; ++i) {
       const std::int64_t c = cell_index(x[i]);
-      if (c < 0) {
-        ++outside;
-        cell_of_[i] = static_cast<std::int32_t>(cell_count());
-      } else {
-        cell_of_[i] = static_cast<std::int32_t>(c);
-      }
-      ++start_[static_cast<std::size_t>(cell_of_[i]) + 1];
+      outside += c < 0;
+      cell_of_[i] = c < 0 ? parked_cell : static_cast<std::int32_t>(c);
     }
+    std::fill(start_.begin(), start_.end(), 0);
+    for (std::size_t i = 0; i < n; ++i) ++start_[static_cast<std::size_t>(cell_of_[i]) + 1];
     for (std::size_t c = 0; c <= cell_count(); ++c) start_[c + 1] += start_[c];
     // Stable counting sort: particles keep their storage order within a cell. Each cell's
     // start serves as its write cursor and ends up at the next cell's start; one shift

@@ -11,7 +11,11 @@
 
 namespace landslide::sph {
 
-enum class ScalarType : std::uint8_t { F64, I32, U8 };
+// F32 holds rates and per-evaluation caches: they enter the state only multiplied by Δt or
+// as one term of a pair sum, where single precision's 6e-8 is far below the method's error,
+// and halving them keeps a water particle's store under the 150-byte budget. State that
+// accumulates over a run (position, velocity, density, stress) stays F64.
+enum class ScalarType : std::uint8_t { F64, F32, I32, U8 };
 
 // Which physics a field belongs to: the core is always allocated, the soil group only when
 // the scene has soil.
@@ -70,15 +74,15 @@ inline constexpr std::array<FieldSpec, kFieldCount> kFieldTable{{
     {Field::Velocity, "velocity", ScalarType::F64, 0, true, true},
     {Field::Density, "density", ScalarType::F64, 1, true, true},
     {Field::Pressure, "pressure", ScalarType::F64, 1, true, true},
-    {Field::Acceleration, "acceleration", ScalarType::F64, 0, false, true},
-    {Field::DensityRate, "density_rate", ScalarType::F64, 1, false, true},
+    {Field::Acceleration, "acceleration", ScalarType::F32, 0, false, true},
+    {Field::DensityRate, "density_rate", ScalarType::F32, 1, false, true},
     {Field::VelocityPred, "velocity_pred", ScalarType::F64, 0, false, false},
     {Field::DensityPred, "density_pred", ScalarType::F64, 1, false, false},
     {Field::Phase, "phase", ScalarType::U8, 1, true, true},
     {Field::Id, "id", ScalarType::I32, 1, true, true},
     {Field::Flags, "flags", ScalarType::U8, 1, false, true},
-    {Field::PressureTerm, "pressure_term", ScalarType::F64, 1, false, false},
-    {Field::Volume, "volume", ScalarType::F64, 1, false, false},
+    {Field::PressureTerm, "pressure_term", ScalarType::F32, 1, false, false},
+    {Field::Volume, "volume", ScalarType::F32, 1, false, false},
     {Field::Stress, "stress", ScalarType::F64, kStressTensor, true, true, FieldGroup::Soil},
     {Field::StressRate, "stress_rate", ScalarType::F64, kStressTensor, false, true, FieldGroup::Soil},
     {Field::StressPred, "stress_pred", ScalarType::F64, kStressTensor, false, false, FieldGroup::Soil},
@@ -92,10 +96,20 @@ inline constexpr std::array<FieldSpec, kFieldCount> kFieldTable{{
     {Field::DragRate, "drag_rate", ScalarType::F64, 1, false, false, FieldGroup::Soil},
 }};
 
+// Snapshots are written in double precision or as integers; a single-precision field is
+// internal state only.
+constexpr bool single_precision_fields_are_not_output() {
+  for (const FieldSpec& s : kFieldTable) {
+    if (s.output && s.type == ScalarType::F32) return false;
+  }
+  return true;
+}
+static_assert(single_precision_fields_are_not_output());
+
 constexpr const FieldSpec& spec(Field f) { return kFieldTable[static_cast<std::size_t>(f)]; }
 
 constexpr std::size_t scalar_bytes(ScalarType t) {
-  return t == ScalarType::F64 ? 8 : (t == ScalarType::I32 ? 4 : 1);
+  return t == ScalarType::F64 ? 8 : (t == ScalarType::U8 ? 1 : 4);
 }
 
 }  // namespace landslide::sph

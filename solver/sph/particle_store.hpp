@@ -47,8 +47,12 @@ class ParticleStore {
 
   Vec<D>* vec(Field f) { return reinterpret_cast<Vec<D>*>(raw(f)); }
   const Vec<D>* vec(Field f) const { return reinterpret_cast<const Vec<D>*>(raw(f)); }
+  VecF<D>* vecf(Field f) { return reinterpret_cast<VecF<D>*>(raw(f)); }
+  const VecF<D>* vecf(Field f) const { return reinterpret_cast<const VecF<D>*>(raw(f)); }
   double* f64(Field f) { return reinterpret_cast<double*>(raw(f)); }
   const double* f64(Field f) const { return reinterpret_cast<const double*>(raw(f)); }
+  float* f32(Field f) { return reinterpret_cast<float*>(raw(f)); }
+  const float* f32(Field f) const { return reinterpret_cast<const float*>(raw(f)); }
   std::int32_t* i32(Field f) { return reinterpret_cast<std::int32_t*>(raw(f)); }
   const std::int32_t* i32(Field f) const { return reinterpret_cast<const std::int32_t*>(raw(f)); }
   std::uint8_t* u8(Field f) { return raw(f); }

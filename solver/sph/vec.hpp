@@ -8,6 +8,10 @@ namespace landslide::sph {
 template <int D>
 using Vec = Eigen::Matrix<double, D, 1, Eigen::DontAlign>;
 
+// Single precision, for stored rates (particle_fields.hpp): read with .template cast<double>().
+template <int D>
+using VecF = Eigen::Matrix<float, D, 1, Eigen::DontAlign>;
+
 template <int D>
 Vec<D> gravity_vector(double gx, double gy, double gz) {
   Vec<D> g;
