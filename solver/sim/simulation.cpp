@@ -244,11 +244,9 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   auto water_sums = [&](std::size_t i) {
     physics::AdamiWallSums<D> sums;
     const Vec<D> xi = x[i];
-    grid_.for_each_neighbour(i, [&](std::size_t j) {
+    grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
       if (phase[j] != kWater) return;
       const Vec<D> xij = xi - x[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 >= support2) return;
       // The true density: under the seepage coupling rp holds the partial density n ρ.
       sums.add(kernel.w(std::sqrt(r2)), p[j], kSeepage ? rp[j] / porosity[j] : rp[j], xij, vp[j]);
     });
@@ -305,11 +303,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
     const double pi_rho2 = pterm[i];
     Vec<D> acc = g;
     double rate = 0.0;
-    grid_.for_each_neighbour(i, [&](std::size_t j) {
-      if (j == i) return;
+    grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
       const Vec<D> xij = xi - x[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 >= support2) return;
       const double r = std::sqrt(r2);
       const double f = kernel.grad_factor(r);
       const Vec<D> vij = vi - vp[j];

@@ -171,13 +171,10 @@ void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStor
     Vec<D> f_coulomb = Vec<D>::Zero();  // Σ of the Coulomb walls' normal pushes
     Vec<D> normal = Vec<D>::Zero();     // Σ of the neighbouring wall particles' normals
     double mu = 0.0;
-    grid.for_each_neighbour(i, [&](std::size_t j) {
-      if (j == i) return;
+    grid.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
       const std::uint8_t pj = phase[j];
       if (pj != kSoilPhase && pj != kWallPhase && !((coupling || seepage) && pj == kWaterPhase)) return;
       const Vec<D> xij = xi - x[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 >= support2) return;
       const double r = std::sqrt(r2);
       const double f = kernel.grad_factor(r);
       if (pj == kWaterPhase && seepage) {

@@ -104,6 +104,32 @@ class CellGrid {
     }
   }
 
+  // Calls f(j, r2) for every particle j ≠ i closer to x[i] than sqrt(support2), in the order of
+  // for_each_neighbour. Candidates are screened into a small buffer first, without a branch
+  // per candidate: once a flow is disordered the in/out test is a coin toss, and its branch
+  // mispredictions cost as much as the pair work (the reference dam break's pair loop took 50 %
+  // longer per step at t = 0.5–1 s than on the initial lattice).
+  template <typename F>
+  void for_each_within(std::size_t i, const Vec<D>* x, double support2, F&& f) const {
+    constexpr int kBuffer = 64;
+    std::int32_t near[kBuffer];
+    double near_r2[kBuffer];
+    int count = 0;
+    const Vec<D> xi = x[i];
+    auto flush = [&] {
+      for (int k = 0; k < count; ++k) f(static_cast<std::size_t>(near[k]), near_r2[k]);
+      count = 0;
+    };
+    for_each_neighbour(i, [&](std::size_t j) {
+      const double r2 = (xi - x[j]).squaredNorm();
+      near[count] = static_cast<std::int32_t>(j);
+      near_r2[count] = r2;
+      count += static_cast<int>((r2 < support2) & (j != i));
+      if (count == kBuffer) flush();
+    });
+    flush();
+  }
+
  private:
   Vec<D> lo_;
   double size_, inv_size_;
