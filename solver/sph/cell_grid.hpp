@@ -1,8 +1,9 @@
 #pragma once
-// Cell-linked neighbour grid: cells of edge ≥ the kernel support over a padded box; each
-// step a counting sort lists particle indices by cell, and interaction loops walk the 3^D
-// neighbouring cells' index ranges (no stored neighbour lists). In 2D the three cells of a
-// row are consecutive in the sorted list, so each row is one contiguous range.
+// Cell-linked neighbour grid: cells over a padded box, searched `span` cells deep so that
+// span · cell edge ≥ the kernel support; each step a counting sort lists particle indices by
+// cell, and interaction loops walk the (2·span + 1)^D neighbouring cells' index ranges (no
+// stored neighbour lists). The cells of a row are consecutive in the sorted list, so each row
+// is one contiguous range.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
