@@ -1,6 +1,9 @@
 // CellGrid: the screened neighbour walk (for_each_within) visits exactly the particles within
 // the support, in the order of the plain walk, also when more of them than its buffer holds
 // crowd around one particle; particles outside the grid are parked and never visited.
+// The grid is built on one thread: unit tests also run under TSan, which cannot see libgomp's
+// barriers; the parallel build is covered by the solver tests (identical results for 1 and 2
+// threads) under release and asan-ubsan.
 #include "sph/cell_grid.hpp"
 
 #include <gtest/gtest.h>
@@ -44,7 +47,7 @@ TEST(CellGrid, ScreenedWalkMatchesThePlainWalkAndTheBruteForce) {
   // A clump of 150 particles within h of one point: more neighbours than the 64-entry buffer.
   for (int k = 0; k < 150; ++k) x.emplace_back(0.25 + 0.5 * h * u(rng), 0.15 + 0.5 * h * u(rng));
   CellGrid<2> grid(Vec<2>(0.0, 0.0), Vec<2>(0.5, 0.3), h, x.size(), 2);
-  ASSERT_EQ(grid.build(x.data(), x.size(), 2), 0);
+  ASSERT_EQ(grid.build(x.data(), x.size()), 0);
   std::size_t most = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const Pairs screened = screened_walk(grid, x, i, support2);
@@ -59,7 +62,7 @@ TEST(CellGrid, ParticlesOutsideAreParkedAndNeverVisited) {
   const double h = 0.1;
   std::vector<Vec<2>> x = {{0.5, 0.5}, {0.55, 0.5}, {1.5, 0.5}, {0.5, -0.2}};
   CellGrid<2> grid(Vec<2>(0.0, 0.0), Vec<2>(1.0, 1.0), h, x.size(), 2);
-  EXPECT_EQ(grid.build(x.data(), x.size(), 2), 2);
+  EXPECT_EQ(grid.build(x.data(), x.size()), 2);
   EXPECT_FALSE(grid.parked(0));
   EXPECT_TRUE(grid.parked(2));
   EXPECT_TRUE(grid.parked(3));
