@@ -178,6 +178,7 @@ Estimate estimate_cost(Checker& c, const Scene& s, const Limits& limits, const M
   const std::int64_t soil_extra = e.soil_particles > 0 ? mem.soil - mem.water : 0;
   e.memory_bytes = e.water_particles * mem.water + e.soil_particles * mem.soil + e.rigid_particles * mem.rigid +
                    e.wall_particles * mem.wall + (e.water_particles + e.rigid_particles + e.wall_particles) * soil_extra;
+  if (s.numerics.xsph_epsilon > 0.0 && e.water_particles > 0) e.memory_bytes += e.total_particles * mem.xsph;
   if (e.total_particles == 0) c.error(dx_path, "the scene generates no particle at this spacing");
   return e;
 }

@@ -18,6 +18,8 @@ struct MemoryModel {
   std::int64_t soil = water + static_cast<std::int64_t>(sph::ParticleStore<2>::bytes_per_particle(sph::FieldGroup::Soil));
   std::int64_t rigid = water;
   std::int64_t wall = water;
+  // Every particle, when the scene's water drifts with XSPH.
+  std::int64_t xsph = static_cast<std::int64_t>(sph::ParticleStore<2>::bytes_per_particle(sph::FieldGroup::Xsph));
 };
 
 // The water sound speed the solver will use: the scene's, or max(10 U_max, 10 sqrt(g H)).

@@ -25,6 +25,7 @@ struct WaterModel {
   double nu = 0.0;                 // laminar kinematic viscosity
   scene::DensityDiffusion diffusion = scene::DensityDiffusion::Fourtakas;
   double delta = 0.1;
+  double xsph_epsilon = 0.0;  // ε of xsph.hpp; 0 = off
 };
 
 // One slide's constants, resolved once (slide index = the particles' Body): a Drucker–Prager
@@ -75,6 +76,7 @@ struct PhysicsPlan {
   bool rigid_free = false;              // ... sliding freely: the body's sum and wall contact
   bool soil_water = false;              // both phases, coupled: interface (B) unless seepage
   bool seepage = false;                 // seepage coupling (A) instead of the interface
+  bool xsph = false;                    // the water drifts with its XSPH-averaged velocity
   std::vector<std::string> describe() const;
 };
 

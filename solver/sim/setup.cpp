@@ -245,7 +245,9 @@ Setup2 setup_2d(const scene::Scene& s) {
   w.nu = s.water.viscosity.kinematic;
   w.diffusion = s.numerics.density_diffusion;
   w.delta = s.numerics.density_diffusion_delta;
+  w.xsph_epsilon = s.numerics.xsph_epsilon;
   c.plan.water = !s.water.regions.empty();
+  c.plan.xsph = c.plan.water && w.xsph_epsilon > 0.0;
   c.plan.soil = !s.slides.empty();
   c.plan.soil_water = c.plan.water && c.plan.soil;
   c.plan.seepage = c.plan.soil_water && s.numerics.coupling == scene::Coupling::Seepage;

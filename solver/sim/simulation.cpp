@@ -15,6 +15,7 @@
 #include "physics/soil_water_coupling.hpp"
 #include "physics/wall_repulsion.hpp"
 #include "physics/wendland_c2.hpp"
+#include "physics/xsph.hpp"
 #include "scene/particle_layout.hpp"
 #include "sim/soil_evaluation.hpp"
 
@@ -61,7 +62,7 @@ template <int D>
 Simulation<D>::Simulation(Config<D> config, InitialParticles<D>&& init)
     : config_(std::move(config)),
       eos_(config_.water.rho0, config_.water.c0 > 0 ? config_.water.c0 : 1.0),
-      store_(init.size(), config_.plan.soil, typename sph::ParticleStore<D>::Deferred{}),
+      store_(init.size(), {config_.plan.soil, config_.plan.xsph}, typename sph::ParticleStore<D>::Deferred{}),
       // Cells of h searched two deep: 5x5 cells hold fewer non-neighbours than 3x3 of 2h.
       grid_(config_.grid_lo, config_.grid_hi, config_.h, init.size(), 2) {
   const std::size_t n = init.size();
@@ -180,7 +181,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
 
   outside_ = grid_.build(x, n, threads);
-  const std::uint8_t* body = kSeepage ? store_.u8(Field::Body) : nullptr;
+  const std::uint8_t* body = config_.plan.soil ? store_.u8(Field::Body) : nullptr;
   double* porosity = kSeepage ? store_.f64(Field::Porosity) : nullptr;
   double* drag = kSeepage ? store_.f64(Field::DragRate) : nullptr;
   const physics::SeepageCoupling& seep = config_.seepage;
@@ -277,6 +278,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   const physics::WallRepulsion repulsion{0.01 * w.c0 * w.c0, config_.dx};
   const physics::SoilWaterInterface coupling{m, w.c0, {w.alpha, 0.0, config_.h}, repulsion, eos_, w.rho0 * g.norm(),
                                              config_.still_water_level};
+  const bool xsph = config_.plan.xsph;
+  sph::VecF<D>* xsph_v = xsph ? store_.vecf(Field::XsphVelocity) : nullptr;
 
   if constexpr (kInterface) {
     // Soil particles: the pressure of a wall moving with them (soil_water_coupling.hpp), from
@@ -303,6 +306,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
     const double pi_rho2 = pterm[i];
     Vec<D> acc = g;
     double rate = 0.0;
+    Vec<D> drift = Vec<D>::Zero();
     grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
       const Vec<D> xij = xi - x[j];
       const double r = std::sqrt(r2);
@@ -312,6 +316,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
         if (phase[j] == kSoil) {
           acc += coupling.water_factor(pi_rho2, pterm[j], rhoi, vij.dot(xij), r2, r, f) * xij;
           rate += physics::continuity_rate<D>(m, vij, xij) * f;
+          // Water beside a slide drifts partly with it (MODEL.md's remedy for penetration).
+          if (xsph) drift += physics::xsph_velocity<D>(w.xsph_epsilon, materials[body[j]].mass / rp[j], kernel.w(r), vij);
           return;
         }
       }
@@ -342,9 +348,12 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       acc += (scalar * f) * xij;
       if (viscous && laminar) acc += lam.factor(m, f, r2, rhoi, rhoj) * vij;
       if (wall) acc += repulsion.factor(r) * xij;
+      // Walls take no part: their dummy velocities are not a flow to move with.
+      if (xsph && !wall) drift += physics::xsph_velocity<D>(w.xsph_epsilon, vol[j], kernel.w(r), vij);
     });
     a[i] = acc.template cast<float>();
     drho[i] = static_cast<float>(rate);
+    if (xsph) xsph_v[i] = drift.template cast<float>();
   }
 
   if (config_.plan.soil) {
@@ -403,6 +412,8 @@ std::optional<Diagnostic> Simulation<D>::step() {
   const float* drho = store_.f32(Field::DensityRate);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   const std::uint8_t* body = config_.plan.rigid ? store_.u8(Field::Body) : nullptr;
+  // Only the water's evaluation writes an XSPH velocity; soil's stays zero.
+  const sph::VecF<D>* xsph_v = config_.plan.xsph ? store_.vecf(Field::XsphVelocity) : nullptr;
   const double dt = dt_;
   const double half = 0.5 * dt;
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
@@ -414,6 +425,7 @@ std::optional<Diagnostic> Simulation<D>::step() {
     v[i] += half * ai;
     rho[i] += half * drho[i];
     x[i] += dt * v[i];
+    if (xsph_v) x[i] += dt * xsph_v[i].template cast<double>();
     vp[i] = v[i] + half * ai;
     rp[i] = rho[i] + half * drho[i];
   }

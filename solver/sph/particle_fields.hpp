@@ -18,8 +18,8 @@ namespace landslide::sph {
 enum class ScalarType : std::uint8_t { F64, F32, I32, U8 };
 
 // Which physics a field belongs to: the core is always allocated, the soil group only when
-// the scene has soil.
-enum class FieldGroup : std::uint8_t { Core, Soil };
+// the scene has soil, the XSPH group only when the scene asks for XSPH.
+enum class FieldGroup : std::uint8_t { Core, Soil, Xsph };
 
 // Component count meaning "a symmetric stress tensor": 4 in 2D (xx, yy, xy, zz), 6 in 3D.
 inline constexpr int kStressTensor = -1;
@@ -51,6 +51,8 @@ enum class Field : std::uint8_t {
   WallNormal,      // wall particles: unit normal of their wall, out of the solid
   Porosity,        // seepage coupling: n seen by water, the skeleton's for soil, per evaluation
   DragRate,        // seepage coupling: κ, the sum of a particle's drag rates, 1/s, per evaluation
+  // XSPH group.
+  XsphVelocity,    // ε Σ Vⱼ (vⱼ − vᵢ) Wᵢⱼ from the last evaluation, added to v in the next drift
   Count
 };
 
@@ -94,6 +96,7 @@ inline constexpr std::array<FieldSpec, kFieldCount> kFieldTable{{
     {Field::WallNormal, "wall_normal", ScalarType::F64, 0, false, true, FieldGroup::Soil},
     {Field::Porosity, "porosity", ScalarType::F64, 1, false, false, FieldGroup::Soil},
     {Field::DragRate, "drag_rate", ScalarType::F64, 1, false, false, FieldGroup::Soil},
+    {Field::XsphVelocity, "xsph_velocity", ScalarType::F32, 0, false, true, FieldGroup::Xsph},
 }};
 
 // Snapshots are written in double precision or as integers; a single-precision field is

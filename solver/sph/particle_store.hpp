@@ -15,14 +15,23 @@ namespace landslide::sph {
 template <int D>
 class ParticleStore {
  public:
-  explicit ParticleStore(std::size_t n, bool soil = false) : ParticleStore(n, soil, Deferred{}) { allocate_all(); }
+  // The optional field groups a run allocates.
+  struct Groups {
+    bool soil = false;
+    bool xsph = false;
+    bool has(FieldGroup g) const {
+      return g == FieldGroup::Core || (g == FieldGroup::Soil && soil) || (g == FieldGroup::Xsph && xsph);
+    }
+  };
+
+  explicit ParticleStore(std::size_t n, Groups groups = {}) : ParticleStore(n, groups, Deferred{}) { allocate_all(); }
 
   // Fields are allocated one by one (allocate), so that a caller filling the store from
   // another copy of the particles can free that copy field by field: peak memory is then one
   // copy plus one field, not two copies. Everything must be allocated before a run starts.
   struct Deferred {};
-  ParticleStore(std::size_t n, bool soil, Deferred) : n_(n) {
-    for (const FieldSpec& s : kFieldTable) has_[static_cast<std::size_t>(s.field)] = s.group == FieldGroup::Core || soil;
+  ParticleStore(std::size_t n, Groups groups, Deferred) : n_(n) {
+    for (const FieldSpec& s : kFieldTable) has_[static_cast<std::size_t>(s.field)] = groups.has(s.group);
     moved_.assign((n + 63) / 64, 0);
   }
   // Allocates a field of the run's groups, zeroed; a no-op once it is allocated.
@@ -109,7 +118,8 @@ class ParticleStore {
     return b;
   }
   static constexpr std::size_t total_bytes_per_particle() {
-    return bytes_per_particle(FieldGroup::Core) + bytes_per_particle(FieldGroup::Soil);
+    return bytes_per_particle(FieldGroup::Core) + bytes_per_particle(FieldGroup::Soil) +
+           bytes_per_particle(FieldGroup::Xsph);
   }
 
  private:

@@ -37,5 +37,17 @@ TEST(ParticleStore, PermuteMovesEveryFieldOfEveryParticle) {
   }
 }
 
+TEST(ParticleStore, OptionalGroupsAreAllocatedOnlyWhenAsked) {
+  const ParticleStore<2> plain(10);
+  EXPECT_TRUE(plain.has(Field::Position));
+  EXPECT_FALSE(plain.has(Field::Stress));
+  EXPECT_FALSE(plain.has(Field::XsphVelocity));
+  const ParticleStore<2> smoothed(10, {.soil = false, .xsph = true});
+  EXPECT_TRUE(smoothed.has(Field::XsphVelocity));
+  EXPECT_FALSE(smoothed.has(Field::Stress));
+  EXPECT_NE(smoothed.vecf(Field::XsphVelocity), nullptr);
+  EXPECT_EQ(ParticleStore<2>::bytes_per_particle(FieldGroup::Xsph), 8u);
+}
+
 }  // namespace
 }  // namespace landslide::sph

@@ -15,6 +15,7 @@
 #include "physics/tait_eos.hpp"
 #include "physics/wall_repulsion.hpp"
 #include "physics/wendland_c2.hpp"
+#include "physics/xsph.hpp"
 
 namespace landslide::physics {
 namespace {
@@ -132,6 +133,15 @@ TEST(AdamiWall, SingleFluidNeighbourByHand) {
   EXPECT_NEAR((sums.no_slip_velocity(V2::Zero()) - V2(-0.3, 0.0)).norm(), 0.0, 1e-15);
   const AdamiWallSums<2> dry;
   EXPECT_DOUBLE_EQ(dry.pressure(V2(0.0, -9.81)), 0.0);
+}
+
+TEST(Xsph, PairByHandPullsTowardTheNeighboursVelocity) {
+  // ε Vⱼ (vⱼ − vᵢ) Wᵢⱼ = 0.5 · 1e-4 · ((0, 0) − (2, −1)) · 3000 = (−0.3, 0.15).
+  const V2 dv = xsph_velocity<2>(0.5, 1e-4, 3000.0, V2(2.0, -1.0));
+  EXPECT_NEAR(dv.x(), -0.3, 1e-15);
+  EXPECT_NEAR(dv.y(), 0.15, 1e-15);
+  // Moving together: nothing to smooth.
+  EXPECT_EQ(xsph_velocity<2>(0.5, 1e-4, 3000.0, V2::Zero()), V2::Zero());
 }
 
 TEST(WallRepulsion, SlackAtRestStrongerCloser) {

@@ -117,6 +117,17 @@ TEST(Checkpoint, ResumedSeepageRunEqualsContinuousRunBitForBit) {
                             "checkpoint_seepage");
 }
 
+// The XSPH velocity of the last evaluation drives the next drift: it is state.
+std::vector<std::string> with_xsph(std::vector<std::string> overrides) {
+  overrides.push_back("numerics.xsph_epsilon=0.5");
+  return overrides;
+}
+
+TEST(Checkpoint, ResumedXsphRunEqualsContinuousRunBitForBit) {
+  expect_resume_bit_for_bit("scenes/fast_slide_subaerial.yaml", with_xsph(kCoarseFastSlide), 0.15, "g1",
+                            "checkpoint_xsph");
+}
+
 TEST(Checkpoint, RefusesAnotherScenario) {
   const fs::path dir = temp_dir("checkpoint_other");
   auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
@@ -145,6 +156,16 @@ TEST(Determinism, CoupledRunIsIdenticalOnOneAndTwoThreads) {
   const auto one = run_scene("scenes/fast_slide_subaerial.yaml", kCoarseFastSlide, 1);
   const auto two = run_scene("scenes/fast_slide_subaerial.yaml", kCoarseFastSlide, 2);
   expect_identical_state(*one.sim, *two.sim);
+}
+
+TEST(Determinism, XsphRunIsIdenticalOnOneAndTwoThreads) {
+  const auto one = run_scene("scenes/fast_slide_subaerial.yaml", with_xsph(kCoarseFastSlide), 1);
+  const auto two = run_scene("scenes/fast_slide_subaerial.yaml", with_xsph(kCoarseFastSlide), 2);
+  expect_identical_state(*one.sim, *two.sim);
+  // And XSPH changes the run: the drift differs from the plain run's.
+  const auto plain = run_scene("scenes/fast_slide_subaerial.yaml", kCoarseFastSlide, 2);
+  const std::size_t bytes = plain.sim->size() * sizeof(sph::Vec<2>);
+  EXPECT_NE(std::memcmp(plain.sim->particles().raw(Field::Position), two.sim->particles().raw(Field::Position), bytes), 0);
 }
 
 TEST(Determinism, SeepageRunIsIdenticalOnOneAndTwoThreads) {
