@@ -1,6 +1,8 @@
 #include "scenefile/translate.hpp"
 
+#include <algorithm>
 #include <numbers>
+#include <variant>
 
 #include "scene/defaults.hpp"
 
@@ -164,7 +166,7 @@ scene::Numerics numerics(const v1::Numerics& n) {
                                                                     : d::artificial_stress_epsilon;
   out.artificial_stress_exponent = n.has_artificial_stress_exponent() ? n.artificial_stress_exponent()
                                                                       : d::artificial_stress_exponent;
-  out.xsph_epsilon = n.xsph_epsilon();
+  if (n.has_xsph_epsilon()) out.xsph_epsilon = n.xsph_epsilon();
   switch (n.coupling()) {
     case v1::COUPLING_SEEPAGE: out.coupling = scene::Coupling::Seepage; break;
     case v1::COUPLING_HYBRID: out.coupling = scene::Coupling::Hybrid; break;
@@ -173,6 +175,18 @@ scene::Numerics numerics(const v1::Numerics& n) {
   out.wall_layers = n.wall_layers();
   out.sort_interval = n.sort_interval() != 0 ? n.sort_interval() : d::sort_interval;
   return out;
+}
+
+// XSPH by default only where water meets a deforming soil slide under the interface coupling:
+// there it keeps the water from streaming into the slide (MODEL.md §4); elsewhere it would
+// only smooth the flow (the Buchner plateau falls from 0.36 to 0.28 ρgH with it).
+double default_xsph_epsilon(const scene::Scene& s) {
+  const bool soil = std::any_of(s.slides.begin(), s.slides.end(), [](const scene::Slide& sl) {
+    return std::holds_alternative<scene::DruckerPrager>(sl.material);
+  });
+  return soil && !s.water.regions.empty() && s.numerics.coupling == scene::Coupling::Interface
+             ? d::xsph_epsilon_interface
+             : 0.0;
 }
 
 }  // namespace
@@ -204,6 +218,7 @@ scene::Scene to_scene(const v1::Scenario& s) {
   out.run = {r.end_time(), r.output_interval(), r.checkpoint_interval(),
              r.sample_interval() != 0.0 ? r.sample_interval() : d::sample_interval, r.threads()};
   out.numerics = numerics(s.numerics());
+  if (!s.numerics().has_xsph_epsilon()) out.numerics.xsph_epsilon = default_xsph_epsilon(out);
   return out;
 }
 

@@ -22,6 +22,7 @@ std::vector<std::string> PhysicsPlan::describe() const {
                                "water: pressure gradient + viscosity", "water-wall: Adami dummy particles + short-range repulsion"});
   }
   if (damping) terms.emplace_back("water: damping zones");
+  if (xsph) terms.emplace_back("water: XSPH drift (positions move with the neighbours' mean velocity)");
   if (soil) {
     terms.insert(terms.end(), {"soil: continuity + stress divergence + artificial viscosity",
                                "soil: Drucker-Prager (Jaumann rate, non-associated flow, tension cracking, radial return)",

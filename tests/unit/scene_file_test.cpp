@@ -1,4 +1,5 @@
 #include "scenefile/scene_file.hpp"
+#include "scenefile/translate.hpp"
 
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
@@ -124,6 +125,22 @@ TEST(SceneFile, OverridesSetFieldsBeforeParsing) {
   ASSERT_EQ(r.scenario.slides_size(), 2);
   EXPECT_EQ(r.scenario.slides(1).name(), "second");
   EXPECT_EQ(r.scenario.numerics().kernel(), v1::KERNEL_WENDLAND_C2);
+}
+
+// XSPH is on by default only where water meets soil under the interface coupling.
+TEST(SceneFile, XsphDefaultsToTheInterfaceWithSoilOnly) {
+  const fs::path scenes = fs::path(LANDSLIDE_SOURCE_DIR) / "scenes";
+  auto epsilon = [&](const std::string& file, const std::vector<std::string>& overrides) {
+    const auto r = load_scene_file((scenes / file).string(), overrides);
+    EXPECT_TRUE(r.ok()) << file;
+    return to_scene(r.scenario).numerics.xsph_epsilon;
+  };
+  EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {}), 0.5);
+  EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {"numerics.xsph_epsilon=0"}), 0.0);
+  EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {"numerics.coupling=COUPLING_SEEPAGE"}), 0.0);
+  EXPECT_DOUBLE_EQ(epsilon("dam_break_buchner.yaml", {}), 0.0);
+  EXPECT_DOUBLE_EQ(epsilon("dam_break_buchner.yaml", {"numerics.xsph_epsilon=0.3"}), 0.3);
+  EXPECT_DOUBLE_EQ(epsilon("column_collapse_bui2008.yaml", {}), 0.0);
 }
 
 TEST(SceneFile, OverrideOfOneofMemberReplacesItsSibling) {
