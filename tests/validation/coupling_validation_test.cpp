@@ -74,8 +74,9 @@ TEST(V9FastSlide, CoarseSlideMakesAHellerHagerWaveAndStopsInTheWater) {
   // 25 ms running median, which drops splash crossing a gauge. V_s is Heller & Hager's, as in
   // the V7 sweep: the centroid's speed at the still-water level. V7 asks for ±30 %; at this
   // resolution a_M moves by ±20 % with small changes of the model (+17 % to +40 % so far,
-  // bench/results/coupled_bench.md) and ±10 % by chance (bench/v7_spread.py), so the coarse
-  // test holds ±50 %: the wave's size, which a coupling that does not push the water misses by far.
+  // bench/results/coupled_bench.md; +20 % with XSPH, the default since 2026-12-18) and ±10 %
+  // by chance (bench/v7_spread.py), so the coarse test holds ±50 %: the wave's size, which a
+  // coupling that does not push the water misses by far.
   const auto formula = fast_slide_formula(impact_speed(4.0));
   const double a_m = filtered_max_crest(r, {"g2", "g3", "g4"});
   std::printf("a_M = %.3f m against Heller & Hager's %.3f m (P = %.2f)\n", a_m, formula.max_amplitude,
