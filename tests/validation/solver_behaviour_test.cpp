@@ -162,8 +162,11 @@ TEST(Determinism, XsphRunIsIdenticalOnOneAndTwoThreads) {
   const auto one = run_scene("scenes/fast_slide_subaerial.yaml", with_xsph(kCoarseFastSlide), 1);
   const auto two = run_scene("scenes/fast_slide_subaerial.yaml", with_xsph(kCoarseFastSlide), 2);
   expect_identical_state(*one.sim, *two.sim);
-  // And XSPH changes the run: the drift differs from the plain run's.
-  const auto plain = run_scene("scenes/fast_slide_subaerial.yaml", kCoarseFastSlide, 2);
+  // And XSPH changes the run: the drift differs from the run without it (XSPH is this scene's
+  // default, so that run switches it off).
+  std::vector<std::string> without = kCoarseFastSlide;
+  without.push_back("numerics.xsph_epsilon=0");
+  const auto plain = run_scene("scenes/fast_slide_subaerial.yaml", without, 2);
   const std::size_t bytes = plain.sim->size() * sizeof(sph::Vec<2>);
   EXPECT_NE(std::memcmp(plain.sim->particles().raw(Field::Position), two.sim->particles().raw(Field::Position), bytes), 0);
 }
