@@ -53,8 +53,19 @@ class ProgressBar {
 
  private:
   void draw() {
-    if (!enabled_ || last_.sim_time() <= 0.0) return;
+    if (!enabled_) return;
     constexpr int width = 28;
+    if (last_.phase() == v1::JOB_PHASE_SETTLING) {
+      const int filled = static_cast<int>(last_.settling_fraction() * width);
+      std::fprintf(stderr, "\r%ssettling the initial stress [%-*s]%s %5.1f%%  step %lld  ETA %.0f s ",
+                   colour_ ? "\033[33m" : "", width, std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                   colour_ ? "\033[0m" : "", 100.0 * last_.settling_fraction(), static_cast<long long>(last_.step()),
+                   last_.eta_seconds());
+      std::fflush(stderr);
+      drawn_ = true;
+      return;
+    }
+    if (last_.sim_time() <= 0.0) return;
     const int filled = static_cast<int>(last_.fraction() * width);
     std::string crest;
     double best = -1.0;
@@ -125,9 +136,14 @@ std::string job_block(const v1::Job& j) {
   add("created", time_text(j.created()));
   add("started", time_text(j.started()));
   add("finished", time_text(j.finished()));
-  std::snprintf(num, sizeof num, "%.1f%% (t = %.4g s, step %lld, %.2f M particle-steps/s)",
-                100.0 * j.progress().fraction(), j.progress().sim_time(),
-                static_cast<long long>(j.progress().step()), j.progress().particle_steps_per_second() / 1e6);
+  if (j.progress().phase() == v1::JOB_PHASE_SETTLING) {
+    std::snprintf(num, sizeof num, "settling the initial stress, %.1f%% (step %lld)",
+                  100.0 * j.progress().settling_fraction(), static_cast<long long>(j.progress().step()));
+  } else {
+    std::snprintf(num, sizeof num, "%.1f%% (t = %.4g s, step %lld, %.2f M particle-steps/s)",
+                  100.0 * j.progress().fraction(), j.progress().sim_time(),
+                  static_cast<long long>(j.progress().step()), j.progress().particle_steps_per_second() / 1e6);
+  }
   add("progress", num);
   std::snprintf(num, sizeof num, "%lld particles, %lld steps, dt %.3g s",
                 static_cast<long long>(j.estimate().total_particles()), static_cast<long long>(j.estimate().steps()),

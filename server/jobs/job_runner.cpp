@@ -31,6 +31,31 @@ v1::Summary summary_of(const probes::ProbeSet<2>& probes, double threshold) {
   return summary;
 }
 
+v1::JobProgress progress_of(const sim::Progress& p) {
+  v1::JobProgress progress;
+  progress.set_phase(p.settling ? v1::JOB_PHASE_SETTLING : v1::JOB_PHASE_SIMULATING);
+  if (p.settling) {
+    progress.set_settling_fraction(p.fraction);
+  } else {
+    progress.set_fraction(p.fraction);
+    progress.set_sim_time(p.time);
+  }
+  progress.set_step(p.step);
+  progress.set_dt(p.dt);
+  progress.set_wall_seconds(p.wall_seconds);
+  progress.set_eta_seconds(p.eta_seconds);
+  progress.set_particle_steps_per_second(p.particle_steps_per_second);
+  return progress;
+}
+
+// The job's progress, into its record and onto its event stream.
+void publish_progress(const JobLaunch& launch, JobSink& sink, const v1::JobProgress& progress) {
+  sink.on_progress(launch.job_id, progress);
+  v1::JobEvent event;
+  *event.mutable_progress() = progress;
+  sink.on_event(launch.job_id, std::move(event));
+}
+
 // Feeds the daemon from inside the run loop; runs on the job's own thread.
 class JobObserver final : public sim::Observer<2> {
  public:
@@ -38,18 +63,7 @@ class JobObserver final : public sim::Observer<2> {
       : launch_(launch), sink_(sink), sim_(sim), threshold_(threshold) {}
 
   void on_progress(const sim::Progress& p) override {
-    v1::JobProgress progress;
-    progress.set_fraction(p.fraction);
-    progress.set_sim_time(p.time);
-    progress.set_step(p.step);
-    progress.set_dt(p.dt);
-    progress.set_wall_seconds(p.wall_seconds);
-    progress.set_eta_seconds(p.eta_seconds);
-    progress.set_particle_steps_per_second(p.particle_steps_per_second);
-    sink_.on_progress(launch_.job_id, progress);
-    v1::JobEvent event;
-    *event.mutable_progress() = progress;
-    sink_.on_event(launch_.job_id, std::move(event));
+    publish_progress(launch_, sink_, progress_of(p));
     if (++progress_events_ % 5 == 0 && probes_) publish_summary();
     if (sim_.lost_count() > warned_lost_) {
       warned_lost_ = sim_.lost_count();
@@ -103,11 +117,14 @@ JobOutcome run_job(const JobLaunch& launch, JobSink& sink) {
   const bool resuming = std::filesystem::exists(io::RunFiles<2>::checkpoint_path_for(result_path));
   // Sets the scene up into `setup`; false, with `outcome` filled, when the scene cannot run or
   // a cancel or a drain stopped the settling of a slide's initial stress.
-  const auto stop_requested = [&launch] { return launch.control->stop.load() != StopRequest::None; };
+  sim::SettlingWatch watch;
+  watch.should_stop = [&launch] { return launch.control->stop.load() != StopRequest::None; };
+  watch.progress = [&](const sim::Progress& p) { publish_progress(launch, sink, progress_of(p)); };
+  watch.interval = launch.progress_interval;
   sim::Setup2 setup;
   const auto set_up = [&](bool settle) {
     try {
-      setup = sim::setup_2d(scene, launch.threads, settle, stop_requested);
+      setup = sim::setup_2d(scene, launch.threads, settle, watch);
       setup.config.threads = launch.threads;
       return true;
     } catch (const sim::SetupStopped&) {

@@ -5,7 +5,8 @@
 //                   [--summary-json FILE] [--resume CHECKPOINT] [--quiet]
 //
 // Exit status: 0 valid / completed, 1 the run failed (the guard stopped it), 2 invalid scene
-// or unusable input, 64 usage error, 130 stopped by a signal (checkpoint written).
+// or unusable input, 64 usage error, 130 stopped by a signal (checkpoint written; nothing while
+// the initial stress settles).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -33,13 +34,16 @@ extern "C" void on_signal(int) { g_stop.store(true); }
 class TerminalObserver final : public landslide::sim::Observer<2> {
  public:
   explicit TerminalObserver(bool bar) : bar_(bar) {}
+  // The run's progress, and the settling pre-phase's before it (its line ends when it is done).
   void on_progress(const landslide::sim::Progress& p) override {
     if (!bar_) return;
     const int width = 30;
     const int filled = static_cast<int>(p.fraction * width);
-    std::fprintf(stderr, "\r[%-*s] %5.1f%%  t = %.4f / %.4g s  step %lld  dt %.2e s  %.2f M particle-steps/s  ETA %.0f s ",
-                 width, std::string(static_cast<std::size_t>(filled), '#').c_str(), 100.0 * p.fraction, p.time,
-                 p.end_time, static_cast<long long>(p.step), p.dt, p.particle_steps_per_second / 1e6, p.eta_seconds);
+    std::fprintf(stderr, "\r%s[%-*s] %5.1f%%  t = %.4f / %.4g s  step %lld  dt %.2e s  %.2f M particle-steps/s  ETA %.0f s ",
+                 p.settling ? "settling " : "", width, std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 100.0 * p.fraction, p.time, p.end_time, static_cast<long long>(p.step), p.dt,
+                 p.particle_steps_per_second / 1e6, p.eta_seconds);
+    if (p.settling && p.fraction >= 1.0) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
   bool should_stop() override { return g_stop.load(); }
@@ -103,6 +107,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto scene = landslide::scenefile::to_scene(loaded.scenario);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  TerminalObserver observer(!quiet && isatty(STDERR_FILENO));
+  landslide::sim::SettlingWatch watch;
+  watch.should_stop = [] { return g_stop.load(); };
+  watch.progress = [&observer](const landslide::sim::Progress& p) { observer.on_progress(p); };
   landslide::sim::Setup2 setup;
   for (std::size_t i = 0; i < scene.slides.size() && resume_path.empty(); ++i) {
     if (landslide::scene::settles_initial_stress(scene.slides[i])) {
@@ -111,7 +121,10 @@ int main(int argc, char** argv) {
   }
   try {
     // A resumed run takes the settled stress from its checkpoint.
-    setup = landslide::sim::setup_2d(scene, threads, resume_path.empty());
+    setup = landslide::sim::setup_2d(scene, threads, resume_path.empty(), watch);
+  } catch (const landslide::sim::SetupStopped& e) {
+    std::cerr << "\nlandslide-solve: " << e.what() << "; nothing written\n";
+    return 130;
   } catch (const std::invalid_argument& e) {
     std::cerr << "landslide-solve: " << scene_path << ": " << e.what() << "\n";
     return 2;
@@ -134,9 +147,6 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  TerminalObserver observer(!quiet && isatty(STDERR_FILENO));
   landslide::sim::RunOutcome outcome;
   try {
     outcome = landslide::sim::run(sim, probes, &files, observer);

@@ -1,6 +1,7 @@
 #include "sim/initial_settling.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -24,8 +25,7 @@ constexpr double kPeriods = 3.0;
 }  // namespace
 
 std::optional<SettlingSummary> settle_initial_stress(const scene::Scene& s, const Config<2>& c,
-                                                     InitialParticles<2>& ip,
-                                                     const std::function<bool()>& should_stop) {
+                                                     InitialParticles<2>& ip, const SettlingWatch& watch) {
   std::vector<bool> settling(s.slides.size(), false);
   for (std::size_t b = 0; b < s.slides.size(); ++b) settling[b] = scene::settles_initial_stress(s.slides[b]);
   if (std::none_of(settling.begin(), settling.end(), [](bool v) { return v; })) return std::nullopt;
@@ -65,8 +65,32 @@ std::optional<SettlingSummary> settle_initial_stress(const scene::Scene& s, cons
   Simulation<2> sim(sc, std::move(start));
   SettlingSummary summary;
   summary.duration = kPeriods * 2.0 * kPi / omega;
+
+  using clock = std::chrono::steady_clock;
+  const auto began = clock::now();
+  auto last_report = began;
+  auto report = [&] {
+    Progress p;
+    p.settling = true;
+    p.time = sim.time();
+    p.end_time = summary.duration;
+    p.dt = sim.dt();
+    p.step = sim.step_count();
+    p.fraction = std::min(1.0, sim.time() / summary.duration);
+    p.wall_seconds = std::chrono::duration<double>(clock::now() - began).count();
+    p.eta_seconds = p.time > 0.0 ? std::max(0.0, p.wall_seconds * (summary.duration - p.time) / p.time) : 0.0;
+    p.particle_steps_per_second =
+        p.wall_seconds > 0.0 ? static_cast<double>(p.step) * static_cast<double>(sim.size()) / p.wall_seconds : 0.0;
+    watch.progress(p);
+  };
   while (sim.time() < summary.duration) {
-    if (should_stop && sim.step_count() % 256 == 0 && should_stop()) throw SetupStopped();
+    if (sim.step_count() % 256 == 0) {
+      if (watch.should_stop && watch.should_stop()) throw SetupStopped();
+      if (watch.progress && std::chrono::duration<double>(clock::now() - last_report).count() >= watch.interval) {
+        last_report = clock::now();
+        report();
+      }
+    }
     if (const auto problem = sim.step()) {
       const auto first = static_cast<std::size_t>(std::find(settling.begin(), settling.end(), true) - settling.begin());
       throw std::invalid_argument("slides[" + std::to_string(first) +
@@ -75,6 +99,7 @@ std::optional<SettlingSummary> settle_initial_stress(const scene::Scene& s, cons
     }
   }
   summary.steps = sim.step_count();
+  if (watch.progress) report();
 
   const auto& store = sim.particles();
   const std::int32_t* id = store.i32(sph::Field::Id);

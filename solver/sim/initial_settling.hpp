@@ -17,21 +17,20 @@
 // its stress; positions, velocities and densities stay those of the scene (the settlement of
 // a stable slide is a fraction ρgH/E of H). A slide that cannot stand creeps, damped, during
 // the pre-phase, and starts from the stress of that slightly deformed state.
-#include <functional>
 #include <optional>
 #include <string>
 
 #include "scene/scene.hpp"
 #include "sim/config.hpp"
+#include "sim/setup.hpp"
 
 namespace landslide::sim {
 
 // Replaces the stress of the particles of every SETTLE slide by its settled stress; nullopt
 // when no slide asks for it. Throws std::invalid_argument naming the slide if the pre-phase
-// stops with a diagnostic, and SetupStopped (setup.hpp) when `should_stop` says so.
+// stops with a diagnostic, and SetupStopped when the watch says stop (setup.hpp).
 std::optional<SettlingSummary> settle_initial_stress(const scene::Scene& s, const Config<2>& c,
-                                                     InitialParticles<2>& ip,
-                                                     const std::function<bool()>& should_stop = {});
+                                                     InitialParticles<2>& ip, const SettlingWatch& watch = {});
 
 // "initial stress settled over … before the run (…)", for the CLI and the daemon's job events.
 std::string settling_message(const SettlingSummary& summary);

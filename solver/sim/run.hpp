@@ -8,16 +8,10 @@
 #include <string>
 
 #include "probes/probe_set.hpp"
+#include "sim/progress.hpp"
 #include "sim/simulation.hpp"
 
 namespace landslide::sim {
-
-struct Progress {
-  double time = 0.0, end_time = 0.0, dt = 0.0, fraction = 0.0;
-  std::int64_t step = 0;
-  double wall_seconds = 0.0, eta_seconds = 0.0;
-  double particle_steps_per_second = 0.0;
-};
 
 template <int D>
 class Observer {

@@ -215,7 +215,7 @@ void side_wall_tops(const scene::Scene& s, double reach, Config<2>& c) {
 
 }  // namespace
 
-Setup2 setup_2d(const scene::Scene& s, int threads, bool settle, const std::function<bool()>& should_stop) {
+Setup2 setup_2d(const scene::Scene& s, int threads, bool settle, const SettlingWatch& watch) {
   if (auto why = unsupported(s)) throw std::invalid_argument(*why);
   Setup2 out;
   Config<2>& c = out.config;
@@ -360,7 +360,7 @@ Setup2 setup_2d(const scene::Scene& s, int threads, bool settle, const std::func
   });
   if (c.plan.soil) {
     geostatic_stress(s, c, ip);
-    if (settle) c.settled = settle_initial_stress(s, c, ip, should_stop);
+    if (settle) c.settled = settle_initial_stress(s, c, ip, watch);
   }
   return out;
 }

@@ -297,4 +297,9 @@ def test_format_event():
     e = event(3, sim_time=0.125)
     e.progress.fraction = 0.5
     assert format_event(e).startswith("[1.3]  50.0%  t = 0.125 s")
+    settling = event(4, sim_time=0.0)
+    settling.progress.phase = S.JOB_PHASE_SETTLING
+    settling.progress.settling_fraction = 0.25
+    settling.progress.step = 512
+    assert format_event(settling).startswith("[1.4] settling the initial stress  25.0%  step 512")
     assert client_module.state_name(S.JOB_STATE_CANCELLED) == "CANCELLED"

@@ -20,12 +20,13 @@ class NullSink final : public JobSink {
   void on_gauges(const std::string&, const std::vector<probes::Series>&, bool) override {}
 };
 
-// Records warnings; asks for `stop_on_warning` (if set) at the first one.
+// Records warnings and progress events; asks for `stop_on_warning` (if set) at the first warning.
 class WarningSink final : public JobSink {
  public:
   explicit WarningSink(RunControl* control = nullptr, StopRequest stop_on_warning = StopRequest::None)
       : control_(control), stop_(stop_on_warning) {}
   void on_event(const std::string&, v1::JobEvent event) override {
+    if (event.has_progress()) progress.push_back(event.progress());
     if (!event.has_warning()) return;
     warnings.push_back(event.warning().message());
     if (control_) control_->stop = stop_;
@@ -33,6 +34,7 @@ class WarningSink final : public JobSink {
   void on_progress(const std::string&, const v1::JobProgress&) override {}
   void on_gauges(const std::string&, const std::vector<probes::Series>&, bool) override {}
   std::vector<std::string> warnings;
+  std::vector<v1::JobProgress> progress;
 
  private:
   RunControl* control_;
@@ -71,8 +73,8 @@ TEST(JobRunner, ACorruptRecordFailsTheJobInsteadOfTheDaemon) {
   EXPECT_NE(out.error.find("corrupt job record"), std::string::npos) << out.error;
 }
 
-// A slide that settles its initial stress first says so in the job's events (the pre-phase
-// shows no progress of its own); a job resumed after a restart takes the settled stress from
+// A slide that settles its initial stress first reports the pre-phase's progress (phase
+// SETTLING, then SIMULATING) and says when it is done; a job resumed after a restart takes the settled stress from
 // its checkpoint and does not settle again; one whose checkpoint is unusable starts afresh,
 // settled.
 TEST(JobRunner, ASettlingSlideSettlesOnceAndSaysSo) {
@@ -80,6 +82,7 @@ TEST(JobRunner, ASettlingSlideSettlesOnceAndSaysSo) {
   std::filesystem::remove_all(dir);
   auto l = launch_of(std::string(LANDSLIDE_SOURCE_DIR) + "/tests/scenes/soil_slope.yaml", dir.string(),
                      {"slides[0].drucker_prager.initial_stress=INITIAL_STRESS_SETTLE", "run.end_time=0.01"});
+  l.progress_interval = 0.0;  // every report the settling makes
   auto found = [](const std::vector<std::string>& warnings, const std::string& text) {
     return std::any_of(warnings.begin(), warnings.end(),
                        [&](const std::string& w) { return w.find(text) != std::string::npos; });
@@ -100,6 +103,22 @@ TEST(JobRunner, ASettlingSlideSettlesOnceAndSaysSo) {
     ASSERT_EQ(sink.warnings.size(), 1u);
     EXPECT_TRUE(found(sink.warnings, "initial stress settled over")) << sink.warnings[0];
     ASSERT_TRUE(std::filesystem::exists(dir / "result.h5.checkpoint.h5"));
+    // The pre-phase's progress comes first, rising to its end, with no simulated time yet.
+    const auto first_run = std::find_if(sink.progress.begin(), sink.progress.end(),
+                                        [](const v1::JobProgress& p) { return p.phase() != v1::JOB_PHASE_SETTLING; });
+    const auto settling = first_run - sink.progress.begin();
+    ASSERT_GE(settling, 3) << "settling progress events";
+    for (auto p = sink.progress.begin(); p != first_run; ++p) {
+      EXPECT_EQ(p->fraction(), 0.0);
+      EXPECT_EQ(p->sim_time(), 0.0);
+      if (p != sink.progress.begin()) {
+        EXPECT_GE(p->settling_fraction(), (p - 1)->settling_fraction());
+      }
+    }
+    EXPECT_EQ(sink.progress[static_cast<std::size_t>(settling - 1)].settling_fraction(), 1.0);
+    ASSERT_NE(first_run, sink.progress.end());
+    EXPECT_TRUE(std::all_of(first_run, sink.progress.end(),
+                            [](const v1::JobProgress& p) { return p.phase() == v1::JOB_PHASE_SIMULATING; }));
   }
   {
     l.control->stop = StopRequest::None;
@@ -108,6 +127,8 @@ TEST(JobRunner, ASettlingSlideSettlesOnceAndSaysSo) {
     EXPECT_EQ(out.end, RunEnd::Succeeded) << out.error;
     EXPECT_TRUE(found(sink.warnings, "resumed from the checkpoint"));
     EXPECT_FALSE(found(sink.warnings, "settled"));
+    EXPECT_TRUE(std::none_of(sink.progress.begin(), sink.progress.end(),
+                             [](const v1::JobProgress& p) { return p.phase() == v1::JOB_PHASE_SETTLING; }));
   }
   {
     std::filesystem::remove_all(dir);

@@ -294,6 +294,9 @@ def format_event(event):
         return "{} {}{}".format(head, state_name(sc.state), ": " + sc.reason if sc.reason else "")
     if kind == "progress":
         p = event.progress
+        if p.phase == service_pb2.JOB_PHASE_SETTLING:
+            return "{} settling the initial stress {:5.1f}%  step {}  eta {:.0f} s".format(
+                head, 100 * p.settling_fraction, p.step, p.eta_seconds)
         return "{} {:5.1f}%  t = {:.4g} s  step {}  eta {:.0f} s".format(
             head, 100 * p.fraction, p.sim_time, p.step, p.eta_seconds)
     if kind == "warning":
