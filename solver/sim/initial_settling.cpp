@@ -78,9 +78,7 @@ std::optional<SettlingSummary> settle_initial_stress(const scene::Scene& s, cons
     p.step = sim.step_count();
     p.fraction = std::min(1.0, sim.time() / summary.duration);
     p.wall_seconds = std::chrono::duration<double>(clock::now() - began).count();
-    p.eta_seconds = p.time > 0.0 ? std::max(0.0, p.wall_seconds * (summary.duration - p.time) / p.time) : 0.0;
-    p.particle_steps_per_second =
-        p.wall_seconds > 0.0 ? static_cast<double>(p.step) * static_cast<double>(sim.size()) / p.wall_seconds : 0.0;
+    p.set_rates(p.time, static_cast<double>(p.step), static_cast<double>(sim.size()));
     watch.progress(p);
   };
   while (sim.time() < summary.duration) {

@@ -38,10 +38,8 @@ RunOutcome run(Simulation<D>& sim, probes::ProbeSet<D>& probes, Output<D>* outpu
     p.step = sim.step_count();
     p.fraction = std::min(1.0, sim.time() / c.end_time);
     p.wall_seconds = elapsed();
-    const double done = sim.time() - first_time;
-    p.eta_seconds = done > 0.0 ? std::max(0.0, p.wall_seconds * (c.end_time - sim.time()) / done) : 0.0;
-    const auto steps = static_cast<double>(sim.step_count() - first_step);
-    p.particle_steps_per_second = p.wall_seconds > 0.0 ? steps * static_cast<double>(sim.size()) / p.wall_seconds : 0.0;
+    p.set_rates(sim.time() - first_time, static_cast<double>(sim.step_count() - first_step),
+                static_cast<double>(sim.size()));
     return p;
   };
   auto periodic_output = [&] {
