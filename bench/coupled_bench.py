@@ -37,37 +37,14 @@ def heller_hager_amplitude():
 
 
 def water_inside_slide(result_file):
-    """Water particles more than dx inside the slide at the end: the soil's share of the kernel sum
-    around the particle (itself left out) above 0.9, in a neighbourhood at least 3/4 as full as a
-    square lattice's (a drop among a few thrown grains is inside nothing). As the C++ tests count it
-    (tests/validation/coupling_validation_test.cpp)."""
+    """Water particles more than dx inside the slide at the end of the run, as the scene's
+    WATER_IN_SLIDE probe read it last (solver/probes/water_in_slide.hpp; the bundled coupled
+    scenes carry one)."""
     with h5py.File(result_file, "r") as f:
-        h = float(f.attrs["smoothing_length"])
-        dx = float(f.attrs["dx"])
-        snaps = f["snapshots"]
-        last = snaps[str(max(int(k) for k in snaps.keys()))]
-        x = last["position"][:, :2]
-        phase = last["phase"][:]
-
-    def w(r):
-        q = r / h
-        return np.where(q < 1, 1 - 1.5 * q * q + 0.75 * q ** 3, np.where(q < 2, 0.25 * (2 - q) ** 3, 0.0))
-
-    offsets = dx * np.hypot(*np.meshgrid(np.arange(-4, 5), np.arange(-4, 5)))
-    full = w(offsets[(offsets > 0) & (offsets < 2 * h)]).sum()
-    soil = x[phase == 1]
-    others = x[phase != 4]
-    inside = 0
-    for xi in x[phase == 0]:
-        d_soil = np.hypot(*(soil - xi).T)
-        if d_soil.min() >= 2 * h:
-            continue
-        d_all = np.hypot(*(others - xi).T)
-        near = (d_all < 2 * h) & (d_all > 0)
-        all_sum = w(d_all[near]).sum()
-        if all_sum >= 0.75 * full and w(d_soil[d_soil < 2 * h]).sum() > 0.9 * all_sum:
-            inside += 1
-    return inside
+        for name, probe in f["probes"].items():
+            if probe.attrs.get("columns") == "water_inside":
+                return int(probe["value"][-1])
+    raise KeyError(f"{result_file}: no WATER_IN_SLIDE probe (rerun the scene with one)")
 
 
 def main():

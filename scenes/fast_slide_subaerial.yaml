@@ -53,6 +53,7 @@ probes:
   - {name: deposit, kind: PROBE_KIND_DEPOSIT_HEIGHT}
   - {name: soil_energy, kind: PROBE_KIND_SOIL_KINETIC_ENERGY}
   - {name: energy, kind: PROBE_KIND_ENERGY}
+  - {name: water_in_slide, kind: PROBE_KIND_WATER_IN_SLIDE, sampling_interval: 0.05}  # the target is 0
 run:
   end_time: 3.0
   sample_interval: 0.005

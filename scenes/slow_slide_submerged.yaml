@@ -50,6 +50,7 @@ probes:
   - {name: front, kind: PROBE_KIND_SLIDE_FRONT, front_direction: FRONT_DIRECTION_NEGATIVE_X}  # runs down to the left
   - {name: deposit, kind: PROBE_KIND_DEPOSIT_HEIGHT}
   - {name: soil_energy, kind: PROBE_KIND_SOIL_KINETIC_ENERGY}
+  - {name: water_in_slide, kind: PROBE_KIND_WATER_IN_SLIDE, sampling_interval: 0.05}  # the target is 0
 run:
   end_time: 2.0
   sample_interval: 0.01

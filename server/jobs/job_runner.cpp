@@ -73,6 +73,7 @@ class JobObserver final : public sim::Observer<2> {
   void on_samples(const probes::ProbeSet<2>& probes, int) override {
     probes_ = &probes;
     sink_.on_gauges(launch_.job_id, probes.series(), false);
+    if (const auto inside = probes::water_in_slide_warning(probes, next_inside_warning_)) warn(*inside);
   }
   bool should_stop() override { return launch_.control->stop.load() != StopRequest::None; }
 
@@ -96,6 +97,7 @@ class JobObserver final : public sim::Observer<2> {
   const probes::ProbeSet<2>* probes_ = nullptr;
   int progress_events_ = 0;
   std::int64_t warned_lost_ = 0;
+  std::int64_t next_inside_warning_ = 1;
 };
 
 }  // namespace

@@ -46,6 +46,11 @@ class TerminalObserver final : public landslide::sim::Observer<2> {
     if (p.settling && p.fraction >= 1.0) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
+  void on_samples(const landslide::probes::ProbeSet<2>& probes, int) override {
+    if (const auto inside = landslide::probes::water_in_slide_warning(probes, next_inside_warning_)) {
+      std::fprintf(stderr, "%slandslide-solve: warning: %s\n", bar_ ? "\n" : "", inside->c_str());
+    }
+  }
   bool should_stop() override { return g_stop.load(); }
   void finish() const {
     if (bar_) std::fprintf(stderr, "\n");
@@ -53,6 +58,7 @@ class TerminalObserver final : public landslide::sim::Observer<2> {
 
  private:
   bool bar_;
+  std::int64_t next_inside_warning_ = 1;
 };
 
 int validate_only(const std::string& scene_path, const std::vector<std::string>& overrides, bool json,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "physics/cubic_spline.hpp"
@@ -67,6 +68,11 @@ ProbeSet<D>::ProbeSet(const sim::Config<D>& config) : config_(config) {
       case scene::ProbeKind::SlideFront: s.units = "m, m/s"; s.column_names = {"front_x", "front_speed"}; break;
       case scene::ProbeKind::DepositHeight: s.units = "m"; s.column_names = {"height"}; break;
       case scene::ProbeKind::SoilKineticEnergy: s.units = D == 2 ? "J/m" : "J"; s.column_names = {"kinetic"}; break;
+      case scene::ProbeKind::WaterInSlide:
+        s.units = "particles";
+        s.column_names = {"water_inside"};
+        if (!water_in_slide_) water_in_slide_ = std::make_unique<WaterInSlide<D>>(config.dx, config.grid_lo, config.grid_hi);
+        break;
       default: s.units = ""; s.column_names = {"value"}; break;
     }
     s.columns = static_cast<int>(s.column_names.size());
@@ -265,6 +271,10 @@ void ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s, s
       out[0] = kinetic;
       break;
     }
+    case scene::ProbeKind::WaterInSlide:
+      out[0] = static_cast<double>(
+          water_in_slide_->count(store, point<D>(spec.window_min), point<D>(spec.window_max)));
+      break;
     case scene::ProbeKind::Energy: {
       // Every moving particle, water and soil (each with its own mass); potential energy
       // above the domain's floor.
@@ -336,7 +346,24 @@ GaugeSummary ProbeSet<D>::summarise(const Series& gauge, double threshold) {
   return sum;
 }
 
+template <int D>
+std::optional<std::string> water_in_slide_warning(const ProbeSet<D>& probes, std::int64_t& next) {
+  for (const Series& s : probes.series()) {
+    if (s.kind != scene::ProbeKind::WaterInSlide || s.values.empty()) continue;
+    const auto count = static_cast<std::int64_t>(s.values.back());
+    if (count < next) continue;
+    next = 2 * count;
+    char t[32];
+    std::snprintf(t, sizeof t, "%.4g", s.t.back());
+    return "probe " + s.name + ": " + std::to_string(count) + " water particle" + (count == 1 ? " is" : "s are") +
+           " more than dx inside the slide at t = " + t + " s";
+  }
+  return std::nullopt;
+}
+
 template class ProbeSet<2>;
 template class ProbeSet<3>;
+template std::optional<std::string> water_in_slide_warning<2>(const ProbeSet<2>&, std::int64_t&);
+template std::optional<std::string> water_in_slide_warning<3>(const ProbeSet<3>&, std::int64_t&);
 
 }  // namespace landslide::probes

@@ -12,12 +12,16 @@
 //  * slide front / deposit height: the outermost x (either way, as for the surge front) / max y
 //    of soil in the window, ½Δx beyond the outermost particle's centre (its cell's edge), with
 //    the front speed (the mean velocity of the soil within 2Δx of it, in the front's direction);
-//  * soil kinetic energy ½ Σ m v² over the soil.
+//  * soil kinetic energy ½ Σ m v² over the soil;
+//  * water in the slide: how many water particles sit more than Δx inside it (water_in_slide.hpp).
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "probes/water_in_slide.hpp"
 #include "sim/config.hpp"
 #include "sim/simulation.hpp"
 
@@ -62,6 +66,15 @@ double sustained_crest(const Series& gauge, double window = kSustainedCrestWindo
 inline double arrival_threshold(double dx) { return dx > 4e-3 ? 0.25 * dx : 1e-3; }
 
 template <int D>
+class ProbeSet;
+
+// Tells a front end when water gets inside a slide: the warning text once any WATER_IN_SLIDE
+// probe's latest reading reaches `next` (start it at 1), which then doubles past that reading,
+// so a count that keeps growing is reported at 1, 2, 4, 8, ... particles; nullopt otherwise.
+template <int D>
+std::optional<std::string> water_in_slide_warning(const ProbeSet<D>& probes, std::int64_t& next);
+
+template <int D>
 class ProbeSet {
  public:
   explicit ProbeSet(const sim::Config<D>& config);
@@ -86,9 +99,12 @@ class ProbeSet {
   mutable std::vector<std::size_t> column_;        // water near the gauge's line
   mutable std::vector<std::size_t> solid_column_;  // walls and slides near it
   mutable std::vector<double> face_w_, face_f_;    // a sensor face's per-point kernel sums
+  mutable std::unique_ptr<WaterInSlide<D>> water_in_slide_;  // its own grid, for WATER_IN_SLIDE probes
 };
 
 extern template class ProbeSet<2>;
 extern template class ProbeSet<3>;
+extern template std::optional<std::string> water_in_slide_warning<2>(const ProbeSet<2>&, std::int64_t&);
+extern template std::optional<std::string> water_in_slide_warning<3>(const ProbeSet<3>&, std::int64_t&);
 
 }  // namespace landslide::probes

@@ -139,7 +139,8 @@ enum class ProbeKind {
   SlideFront,
   DepositHeight,
   Energy,
-  SoilKineticEnergy
+  SoilKineticEnergy,
+  WaterInSlide
 };
 
 // Which way a surge or slide front advances; Unset means +x. Invalid: a value the proto does

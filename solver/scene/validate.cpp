@@ -201,7 +201,7 @@ void check_probes(Checker& c, GeometryChecker& g, const Scene& s, const Limits& 
     switch (p.kind) {
       case ProbeKind::Unspecified:
         c.error(path + ".kind", "required: PRESSURE, VELOCITY, SURGE_FRONT, SLIDE_FRONT, DEPOSIT_HEIGHT, "
-                                "ENERGY or SOIL_KINETIC_ENERGY");
+                                "ENERGY, SOIL_KINETIC_ENERGY or WATER_IN_SLIDE");
         break;
       case ProbeKind::Pressure:
       case ProbeKind::Velocity:
@@ -220,6 +220,11 @@ void check_probes(Checker& c, GeometryChecker& g, const Scene& s, const Limits& 
       case ProbeKind::DepositHeight:
       case ProbeKind::SoilKineticEnergy:
         if (!has_soil) c.error(path + ".kind", "a slide probe needs a slide, and the scene has none");
+        break;
+      case ProbeKind::WaterInSlide:
+        if (!has_soil || s.water.regions.empty()) {
+          c.error(path + ".kind", "a water-in-slide probe needs water and a slide");
+        }
         break;
       case ProbeKind::Energy:
         break;

@@ -136,6 +136,7 @@ scene::ProbeKind probe_kind(v1::ProbeKind k) {
     case v1::PROBE_KIND_DEPOSIT_HEIGHT: return scene::ProbeKind::DepositHeight;
     case v1::PROBE_KIND_ENERGY: return scene::ProbeKind::Energy;
     case v1::PROBE_KIND_SOIL_KINETIC_ENERGY: return scene::ProbeKind::SoilKineticEnergy;
+    case v1::PROBE_KIND_WATER_IN_SLIDE: return scene::ProbeKind::WaterInSlide;
     default: return scene::ProbeKind::Unspecified;
   }
 }

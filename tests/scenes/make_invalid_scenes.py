@@ -86,6 +86,8 @@ case("probe_direction_on_height", "probes[0].front_direction", "a front directio
      setp("probes", 0, value={"name": "height", "kind": "PROBE_KIND_DEPOSIT_HEIGHT", "front_direction": "FRONT_DIRECTION_NEGATIVE_X"}))
 case("probe_direction_bad_enum", "probes[0].front_direction", "a misspelt front direction",
      setp("probes", 0, "front_direction", value="LEFT"))
+case("probe_water_in_slide_without_slide", "probes[0].kind", "a water-in-slide probe in a scene with no slide",
+     lambda s: (s.pop("slides"), s.update(probes=[{"name": "inside", "kind": "PROBE_KIND_WATER_IN_SLIDE"}])))
 case("probe_face_outside_domain", "probes[0].position_end", "a pressure sensor's face running out of the domain",
      setp("probes", 0, value={"name": "p", "kind": "PROBE_KIND_PRESSURE", "position": {"x": 2.0, "y": 0.1},
                               "position_end": {"x": 2.0, "y": 1.5}}))

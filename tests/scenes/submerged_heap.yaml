@@ -39,6 +39,7 @@ probes:
   - {name: front, kind: PROBE_KIND_SLIDE_FRONT}
   - {name: soil_energy, kind: PROBE_KIND_SOIL_KINETIC_ENERGY}
   - {name: energy, kind: PROBE_KIND_ENERGY}
+  - {name: water_in_heap, kind: PROBE_KIND_WATER_IN_SLIDE}
 run:
   end_time: 1.0
   sample_interval: 0.01

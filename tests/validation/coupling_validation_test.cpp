@@ -10,51 +10,17 @@
 #include <vector>
 
 #include "fast_slide_formula.hpp"
-#include "physics/cubic_spline.hpp"
-#include "scene/particle_layout.hpp"
+#include "probes/water_in_slide.hpp"
 #include "scene_run.hpp"
 
 namespace landslide::testing {
 namespace {
 
-constexpr auto kWater = static_cast<std::uint8_t>(scene::Phase::Water);
-constexpr auto kSoil = static_cast<std::uint8_t>(scene::Phase::Soil);
 
-// How far water sits inside the slide, as the soil's share of the kernel sum around each water
-// particle (itself left out). On a square lattice a water particle in the first row above a
-// flat soil surface scores 0.32, one that took the place of a surface soil particle 0.68 and
-// one 1.5Δx deep 0.99, so a share above 0.9 means more than Δx inside. That reading needs a
-// full neighbourhood: a water drop among a few grains thrown into the air (5 neighbours, where
-// a particle inside anything has about 20) scores the same share but is inside nothing, so the
-// kernel sum must also be at least 3/4 of a full lattice's. Wall particles count as not soil:
-// water caught between the slide and the bed is under the slide, not inside it.
-int water_deeper_than_dx_in_soil(const sim::Simulation<2>& sim, double h, double dx) {
-  const auto& store = sim.particles();
-  const auto* x = store.vec(sph::Field::Position);
-  const auto* phase = store.u8(sph::Field::Phase);
-  const physics::CubicSpline<2> kernel(h);
-  double full = 0.0;  // the kernel sum around a particle of a full square lattice, itself left out
-  for (int a = -4; a <= 4; ++a) {
-    for (int b = -4; b <= 4; ++b) {
-      const double r = dx * std::hypot(a, b);
-      if (r > 0.0 && r < 2.0 * h) full += kernel.w(r);
-    }
-  }
-  int count = 0;
-  for (std::size_t i = 0; i < store.size(); ++i) {
-    if (phase[i] != kWater) continue;
-    double soil = 0.0, all = 0.0;
-    for (std::size_t j = 0; j < store.size(); ++j) {
-      if (j == i || phase[j] == static_cast<std::uint8_t>(scene::Phase::Lost)) continue;
-      const double r = (x[i] - x[j]).norm();
-      if (r >= 2.0 * h) continue;
-      const double w = kernel.w(r);
-      all += w;
-      if (phase[j] == kSoil) soil += w;
-    }
-    if (all >= 0.75 * full && soil > 0.9 * all) ++count;
-  }
-  return count;
+// Water more than Δx inside the slide at the end of a run (water_in_slide.hpp).
+int water_deeper_than_dx_in_soil(const SceneRun& r) {
+  probes::WaterInSlide<2> counter(r.config.dx, r.config.grid_lo, r.config.grid_hi);
+  return static_cast<int>(counter.count(r.sim->particles(), r.config.grid_lo, r.config.grid_hi));
 }
 
 double max_of(const probes::Series& s, int column = 0) {
@@ -97,7 +63,7 @@ TEST(V9FastSlide, CoarseSlideMakesAHellerHagerWaveAndStopsInTheWater) {
 
   // The target is none; the plunge wraps a few water particles into the slide at this
   // resolution (docs/solver.md, Known weaknesses), so the test holds the line at 0.1 %.
-  const int inside = water_deeper_than_dx_in_soil(*r.sim, r.config.h, r.config.dx);
+  const int inside = water_deeper_than_dx_in_soil(r);
   std::printf("water particles more than dx inside the slide: %d of %zu\n", inside, r.sim->fluid_count());
   EXPECT_LE(inside, static_cast<int>(1e-3 * static_cast<double>(r.sim->fluid_count())));
 }
@@ -119,7 +85,7 @@ TEST(SubmergedSoil, StableHeapStaysPutAndMakesNoWave) {
   }
   const auto& height = r.series("height");
   EXPECT_NEAR(height.values.back(), height.values.front(), 0.25 * r.config.dx);
-  EXPECT_EQ(water_deeper_than_dx_in_soil(*r.sim, r.config.h, r.config.dx), 0);
+  EXPECT_EQ(water_deeper_than_dx_in_soil(r), 0);
 }
 
 // Total energy (water and soil, kinetic + potential) never rises above its start: the hard
@@ -145,7 +111,7 @@ TEST(H5ThinWaterOverSlide, SlumpingHeapUnderThreeParticlesOfWaterRunsStably) {
   const double drop = height.values.front() - height.values.back();
   std::printf("heap top dropped %.3f m\n", drop);
   EXPECT_GT(drop, r.config.dx);  // it slumps: a slide, not a heap at rest
-  EXPECT_EQ(water_deeper_than_dx_in_soil(*r.sim, r.config.h, r.config.dx), 0);
+  EXPECT_EQ(water_deeper_than_dx_in_soil(r), 0);
   expect_energy_bounded(r);
 }
 
@@ -161,7 +127,7 @@ TEST(H1FastestSlide, EightMetresPerSecondImpactRunsStably) {
   std::printf("front speed max %.2f m/s, %lld particles left over the top\n", max_of(r.series("front"), 1),
               static_cast<long long>(r.sim->lost_count()));
   EXPECT_GT(max_of(r.series("front"), 1), 6.5);
-  const int inside = water_deeper_than_dx_in_soil(*r.sim, r.config.h, r.config.dx);
+  const int inside = water_deeper_than_dx_in_soil(r);
   std::printf("water particles more than dx inside the slide: %d of %zu\n", inside, r.sim->fluid_count());
   EXPECT_LE(inside, std::max(1, static_cast<int>(5e-4 * static_cast<double>(r.sim->fluid_count()))));
   expect_energy_bounded(r);

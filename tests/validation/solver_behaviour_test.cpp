@@ -371,6 +371,62 @@ TEST(FrontProbe, ReadsTheOutermostSoilInItsDirection) {
   }
 }
 
+// The water-in-slide probe counts the water more than Δx inside a slide: none around the heap
+// as it is set up; a heap particle 5Δx deep turned into water counts, one on the heap's top
+// (water above it) does not, and a window that leaves the deep one out counts nothing; a front
+// end hears of it once per doubling of the count.
+TEST(WaterInSlideProbe, CountsOnlyWaterMoreThanDxInside) {
+  auto r = prepare_scene("tests/scenes/submerged_heap.yaml", {});
+  auto probe_reads = [&] {
+    probes::ProbeSet<2> probes(r.config);
+    probes.sample_due(*r.sim);
+    for (const auto& s : probes.series()) {
+      if (s.name == "water_in_heap") return s.values.at(0);
+    }
+    ADD_FAILURE() << "no water_in_heap probe";
+    return -1.0;
+  };
+  EXPECT_EQ(probe_reads(), 0.0);
+
+  auto& store = r.sim->particles();
+  const auto* x = store.vec(Field::Position);
+  auto* phase = store.u8(Field::Phase);
+  const auto soil = static_cast<std::uint8_t>(scene::Phase::Soil);
+  auto nearest_soil = [&](const sph::Vec<2>& at) {
+    std::size_t best = 0;
+    double d = 1e9;
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      if (phase[i] == soil && (x[i] - at).norm() < d) {
+        d = (x[i] - at).norm();
+        best = i;
+      }
+    }
+    return best;
+  };
+  const std::size_t deep = nearest_soil({1.0, 0.1});  // the heap is 0.2 m high here, Δx = 0.02 m
+  const std::size_t top = nearest_soil({1.0, 0.2});
+  ASSERT_GT(x[top][1], 0.17);
+  phase[deep] = static_cast<std::uint8_t>(scene::Phase::Water);
+  EXPECT_EQ(probe_reads(), 1.0);
+  phase[top] = static_cast<std::uint8_t>(scene::Phase::Water);
+  EXPECT_EQ(probe_reads(), 1.0);
+
+  // A front end is told once per doubling of the count.
+  probes::ProbeSet<2> probes(r.config);
+  probes.sample_due(*r.sim);
+  std::int64_t next = 1;
+  const auto warning = probes::water_in_slide_warning(probes, next);
+  ASSERT_TRUE(warning);
+  EXPECT_NE(warning->find("water_in_heap: 1 water particle is more than dx inside the slide at t = 0 s"),
+            std::string::npos) << *warning;
+  EXPECT_EQ(next, 2);
+  EXPECT_FALSE(probes::water_in_slide_warning(probes, next));
+
+  probes::WaterInSlide<2> counter(r.config.dx, r.config.grid_lo, r.config.grid_hi);
+  EXPECT_EQ(counter.count(store, {0.0, 0.0}, {2.0, 1.0}), 1);
+  EXPECT_EQ(counter.count(store, {0.0, 0.15}, {2.0, 1.0}), 0);
+}
+
 TEST(ThreeD, SmallDamBreakRunsStably) {
   // A 3D build of the same solver: water 0.1 x 0.2 x 0.1 m in a box tank, dx = 0.02 m.
   sim::Config<3> c;
