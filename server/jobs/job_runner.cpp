@@ -65,9 +65,10 @@ class JobObserver final : public sim::Observer<2> {
   void on_progress(const sim::Progress& p) override {
     publish_progress(launch_, sink_, progress_of(p));
     if (++progress_events_ % 5 == 0 && probes_) publish_summary();
-    if (sim_.lost_count() > warned_lost_) {
-      warned_lost_ = sim_.lost_count();
-      warn(std::to_string(warned_lost_) + " water particles have left over the top of the domain (splash)");
+    // Told as the count doubles (1, 2, 4, ...), not at every progress event of a splashy run.
+    if (sim_.lost_count() >= next_lost_warning_) {
+      next_lost_warning_ = 2 * sim_.lost_count();
+      warn(std::to_string(sim_.lost_count()) + " water particles have left over the top of the domain (splash)");
     }
   }
   void on_samples(const probes::ProbeSet<2>& probes, int) override {
@@ -96,7 +97,7 @@ class JobObserver final : public sim::Observer<2> {
   const double threshold_;
   const probes::ProbeSet<2>* probes_ = nullptr;
   int progress_events_ = 0;
-  std::int64_t warned_lost_ = 0;
+  std::int64_t next_lost_warning_ = 1;
   std::int64_t next_inside_warning_ = 1;
 };
 
