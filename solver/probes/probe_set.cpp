@@ -348,6 +348,7 @@ GaugeSummary ProbeSet<D>::summarise(const Series& gauge, double threshold) {
 
 template <int D>
 std::optional<std::string> water_in_slide_warning(const ProbeSet<D>& probes, std::int64_t& next) {
+  if (!probes.water_in_slide_is_a_fault()) return std::nullopt;
   for (const Series& s : probes.series()) {
     if (s.kind != scene::ProbeKind::WaterInSlide || s.values.empty()) continue;
     const auto count = static_cast<std::int64_t>(s.values.back());

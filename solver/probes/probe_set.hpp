@@ -70,7 +70,9 @@ class ProbeSet;
 
 // Tells a front end when water gets inside a slide: the warning text once any WATER_IN_SLIDE
 // probe's latest reading reaches `next` (start it at 1), which then doubles past that reading,
-// so a count that keeps growing is reported at 1, 2, 4, 8, ... particles; nullopt otherwise.
+// so a count that keeps growing is reported at 1, 2, 4, 8, ... particles; nullopt otherwise,
+// and always under the seepage coupling, whose slide takes water into its pores by design
+// (the probe then counts that pore water).
 template <int D>
 std::optional<std::string> water_in_slide_warning(const ProbeSet<D>& probes, std::int64_t& next);
 
@@ -82,6 +84,9 @@ class ProbeSet {
   // Samples every series whose next sample time has been reached (call after each step).
   // Returns the number of samples taken.
   int sample_due(const sim::Simulation<D>& sim);
+
+  // False under the seepage coupling: water inside the slide is its pore water, not a fault.
+  bool water_in_slide_is_a_fault() const { return !config_.plan.seepage; }
 
   std::vector<Series>& series() { return series_; }
   const std::vector<Series>& series() const { return series_; }

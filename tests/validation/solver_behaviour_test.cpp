@@ -374,7 +374,7 @@ TEST(FrontProbe, ReadsTheOutermostSoilInItsDirection) {
 // The water-in-slide probe counts the water more than Δx inside a slide: none around the heap
 // as it is set up; a heap particle 5Δx deep turned into water counts, one on the heap's top
 // (water above it) does not, and a window that leaves the deep one out counts nothing; a front
-// end hears of it once per doubling of the count.
+// end hears of it once per doubling of the count, except under the seepage coupling.
 TEST(WaterInSlideProbe, CountsOnlyWaterMoreThanDxInside) {
   auto r = prepare_scene("tests/scenes/submerged_heap.yaml", {});
   auto probe_reads = [&] {
@@ -421,6 +421,13 @@ TEST(WaterInSlideProbe, CountsOnlyWaterMoreThanDxInside) {
             std::string::npos) << *warning;
   EXPECT_EQ(next, 2);
   EXPECT_FALSE(probes::water_in_slide_warning(probes, next));
+  // Under the seepage coupling the slide's pores hold water by design: no warning.
+  auto seepage = r.config;
+  seepage.plan.seepage = true;
+  probes::ProbeSet<2> pore_water(seepage);
+  pore_water.sample_due(*r.sim);
+  next = 1;
+  EXPECT_FALSE(probes::water_in_slide_warning(pore_water, next));
 
   probes::WaterInSlide<2> counter(r.config.dx, r.config.grid_lo, r.config.grid_hi);
   EXPECT_EQ(counter.count(store, {0.0, 0.0}, {2.0, 1.0}), 1);
