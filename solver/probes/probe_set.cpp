@@ -19,13 +19,6 @@ constexpr std::uint8_t kWater = static_cast<std::uint8_t>(scene::Phase::Water);
 constexpr std::uint8_t kSoil = static_cast<std::uint8_t>(scene::Phase::Soil);
 constexpr std::uint8_t kLost = static_cast<std::uint8_t>(scene::Phase::Lost);
 
-template <int D>
-bool inside(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
-  for (int a = 0; a < D; ++a) {
-    if (!(x[a] >= lo[a] && x[a] <= hi[a])) return false;
-  }
-  return true;
-}
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 template <int D>
@@ -230,7 +223,7 @@ void ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s, s
       double front = kNaN;
       const Vec<D> lo = point<D>(spec.window_min), hi = point<D>(spec.window_max);
       for (std::size_t i = 0; i < n; ++i) {
-        if (phase[i] == kWater && inside<D>(x[i], lo, hi) && !(sign * x[i][0] <= front)) front = sign * x[i][0];
+        if (phase[i] == kWater && sph::in_box<D>(x[i], lo, hi) && !(sign * x[i][0] <= front)) front = sign * x[i][0];
       }
       out[0] = sign * front;
       break;
@@ -246,7 +239,7 @@ void ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s, s
       const Vec<D> lo = point<D>(spec.window_min), hi = point<D>(spec.window_max);
       double edge = kNaN;
       for (std::size_t i = 0; i < n; ++i) {
-        if (phase[i] == kSoil && inside<D>(x[i], lo, hi) && !(sign * x[i][axis] <= edge)) edge = sign * x[i][axis];
+        if (phase[i] == kSoil && sph::in_box<D>(x[i], lo, hi) && !(sign * x[i][axis] <= edge)) edge = sign * x[i][axis];
       }
       out[0] = std::isfinite(edge) ? sign * (edge + 0.5 * config_.dx) : kNaN;
       if (front_probe) {
@@ -254,7 +247,7 @@ void ProbeSet<D>::sample_value(const sim::Simulation<D>& sim, const Series& s, s
         double sum = 0.0;
         int count = 0;
         for (std::size_t i = 0; std::isfinite(edge) && i < n; ++i) {
-          if (phase[i] != kSoil || !inside<D>(x[i], lo, hi) || sign * x[i][0] < edge - 2.0 * config_.dx) continue;
+          if (phase[i] != kSoil || !sph::in_box<D>(x[i], lo, hi) || sign * x[i][0] < edge - 2.0 * config_.dx) continue;
           sum += sign * v[i][0];
           ++count;
         }

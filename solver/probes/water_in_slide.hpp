@@ -56,7 +56,7 @@ class WaterInSlide {
     const double support2 = 4.0 * h_ * h_;
     std::int64_t inside = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (phase[i] != kWater || grid_->parked(i) || !within(x[i], lo, hi)) continue;
+      if (phase[i] != kWater || grid_->parked(i) || !sph::in_box<D>(x[i], lo, hi)) continue;
       double all = 0.0, slide = 0.0;
       grid_->for_each_within(i, x, support2, [&](std::size_t j, double r2) {
         if (phase[j] == kLost) return;
@@ -70,13 +70,6 @@ class WaterInSlide {
   }
 
  private:
-  static bool within(const sph::Vec<D>& p, const sph::Vec<D>& lo, const sph::Vec<D>& hi) {
-    for (int a = 0; a < D; ++a) {
-      if (!(p[a] >= lo[a] && p[a] <= hi[a])) return false;
-    }
-    return true;
-  }
-
   double h_;
   physics::CubicSpline<D> kernel_;
   sph::Vec<D> lo_, hi_;

@@ -16,7 +16,9 @@ io::RunMetadata run_metadata(const v1::Scenario& scenario, const scene::Scene& s
   meta.scenario_name = scenario.name();
   meta.solver_version = LANDSLIDE_VERSION;
   meta.physics = config.plan.describe();
-  if (std::any_of(scene.slides.begin(), scene.slides.end(), scene::settles_initial_stress)) meta.physics.emplace_back("soil: initial stress by damped gravity loading before t = 0 (SETTLE)");
+  if (std::any_of(scene.slides.begin(), scene.slides.end(), scene::settles_initial_stress)) {
+    meta.physics.emplace_back("soil: initial stress by damped gravity loading before t = 0 (SETTLE)");
+  }
   meta.kernel = scene.numerics.kernel == scene::Kernel::WendlandC2 ? "wendland_c2" : "cubic_spline";
   meta.integrator = "kick_drift_kick";
   return meta;

@@ -21,6 +21,15 @@ Vec<D> gravity_vector(double gx, double gy, double gz) {
   return g;
 }
 
+// Whether x lies in the box [lo, hi], faces included (false for a NaN coordinate).
+template <int D>
+bool in_box(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
+  for (int a = 0; a < D; ++a) {
+    if (!(x[a] >= lo[a] && x[a] <= hi[a])) return false;
+  }
+  return true;
+}
+
 // The vertical axis: y in 2D and 3D (z is the cross-channel axis of 3D scenes).
 inline constexpr int kVertical = 1;
 
