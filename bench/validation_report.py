@@ -14,6 +14,10 @@ Speed against error also takes in the water, soil and coupled benchmarks' commit
   --fine-v7 seepage[,interface]
              also run the V7 sweep at dx = 1 cm under those couplings (about 70 minutes each); kept
              in docs/validation/fine_v7.json, one entry per coupling, and shown by later reports too
+  --keep-seepage
+             take the seepage coupling's V7 and V10 rows from the committed report.json instead of
+             rerunning them (about half the time), for a change that leaves that coupling alone; the
+             report names the day they ran
   --text     only rewrite README.md from the committed report.json and the fine runs' files (after a
              change to the text); with --fine, run the fine cases first (the rest is not rerun)
 """
@@ -142,6 +146,13 @@ def fine_runs(solver, work, reuse):
     return rows
 
 
+def has_separation(result_file):
+    """Whether the run's physics plan held the interface coupling's unlike-pair separation (the
+    default since 2026-12-23; runs before it went without)."""
+    with h5py.File(result_file, "r") as f:
+        return "unlike-pair separation" in str(f.attrs.get("physics", ""))
+
+
 def fine_v7(solver, work, reuse, couplings):
     """The V7 sweep at v7_sweep.FINE_DX under each named coupling, merged into fine_v7.json so that
     a coupling run on another day keeps its entry."""
@@ -150,7 +161,8 @@ def fine_v7(solver, work, reuse, couplings):
     for coupling in couplings:
         rows = v7_sweep.run(solver, work, v7_sweep.FINE_DX, reuse, seepage=coupling == "seepage")
         kept[coupling] = {"rows": rows, "trend_slope": v7_sweep.trend_slope(rows),
-                          "date": max(run_date(r["result_file"]) for r in rows)}
+                          "date": max(run_date(r["result_file"]) for r in rows),
+                          "separation": all(has_separation(r["result_file"]) for r in rows)}
         for r in rows:
             r.pop("result_file", None)
     with open(path, "w") as f:
@@ -213,6 +225,7 @@ def main():
     ap.add_argument("--fine-v7", default="", help="couplings, comma-separated: seepage, interface")
     ap.add_argument("--work", default=os.path.join(ROOT, "build", "validation_runs"))
     ap.add_argument("--text", action="store_true")
+    ap.add_argument("--keep-seepage", action="store_true")
     args = ap.parse_args()
     if args.text:
         if args.fine:
@@ -236,15 +249,27 @@ def main():
     report = {"date": datetime.datetime.utcnow().strftime("%Y-%m-%dT%H:%M:%SZ"), "cpu_model": cpu_model(),
               "cpus": os.cpu_count(), "quick": args.quick}
 
+    kept = None
+    if args.keep_seepage:
+        with open(os.path.join(OUT, "report.json")) as f:
+            kept = json.load(f)
+        if kept["quick"] != args.quick:
+            ap.error("--keep-seepage: the committed report.json is not of the same --quick kind")
+        report["seepage_kept_from"] = kept.get("seepage_kept_from") or kept["date"]
     v7_rows = v7_sweep.run(args.solver, args.work, v7_dx, args.reuse)
-    v7a_rows = v7_sweep.run(args.solver, args.work, v7_dx, args.reuse, seepage=True)
+    report["interface_separation"] = has_separation(v7_rows[0]["result_file"])
+    v7a_rows = kept["v7_seepage"]["rows"] if kept else v7_sweep.run(args.solver, args.work, v7_dx, args.reuse,
+                                                                     seepage=True)
     v7_sweep.plot([(v7_rows, "interface coupling (B)"), (v7a_rows, "seepage coupling (A)")],
                   os.path.join(OUT, "v7_sweep.png"), f"V7 sweep, Δx = {v7_dx} m")
     report["v7"] = {"rows": v7_rows, "trend_slope": v7_sweep.trend_slope(v7_rows)}
     report["v7_seepage"] = {"rows": v7a_rows, "trend_slope": v7_sweep.trend_slope(v7a_rows),
                             "material": v7_sweep.SEEPAGE}
 
-    v10 = v10_dilatancy.run(args.solver, args.work, args.reuse)
+    seepage_keys = [k for k in v10_dilatancy.CASES if k.endswith("_seepage")]
+    ran = v10_dilatancy.run(args.solver, args.work, args.reuse,
+                            cases=[k for k in v10_dilatancy.CASES if not (kept and k in seepage_keys)])
+    v10 = {k: kept["v10"][k] if k not in ran else ran[k] for k in v10_dilatancy.CASES}
     for key, rows in v10.items():
         v10_dilatancy.plot(key, rows, os.path.join(OUT, f"v10_{key}.png"))
     report["v10"] = v10

@@ -7,8 +7,9 @@
 //         acceleration aₛ; clamped at p̂ₛ ≥ 0 like the fixed walls, so water never sticks to soil)
 //   F_{w←s} = m_w [ −m_w (p_w/ρ_w² + p̂ₛ/ρ̂ₛ² + Π_ws) ∇_w W_ws + R(r) x_ws ],   F_{s←w} = −F_{w←s}
 // with Π the Monaghan (1992) viscosity on the water–soil relative velocity (water's α and c0)
-// and R the short-range wall repulsion (wall_repulsion.hpp). Optionally (numerics.
-// interface_separation, default 0) the pressure term of these unlike pairs is raised by
+// and R the short-range wall repulsion (wall_repulsion.hpp). With numerics.
+// interface_separation ε (default 1 where water meets a Drucker–Prager slide, scene/defaults.hpp)
+// the pressure term of these unlike pairs is raised by
 //   G ε (|p_w|/ρ_w² + |p̂ₛ|/ρ̂ₛ²),   G = clamp((max(S_w, Sₛ) − 1/2) / (1/4), 0, 1),
 // S a particle's share of its kernel sum that is the other phase (walls count in the total),
 // so that a water particle that has crossed into the slide, or a grain out into the water,

@@ -192,16 +192,25 @@ scene::Numerics numerics(const v1::Numerics& n) {
   return out;
 }
 
+bool water_meets_soil_at_an_interface(const scene::Scene& s) {
+  const bool soil = std::any_of(s.slides.begin(), s.slides.end(), [](const scene::Slide& sl) {
+    return std::holds_alternative<scene::DruckerPrager>(sl.material);
+  });
+  return soil && !s.water.regions.empty() && s.numerics.coupling == scene::Coupling::Interface;
+}
+
 // XSPH by default only where water meets a deforming soil slide under the interface coupling:
 // there it keeps the water from streaming into the slide (MODEL.md §4); elsewhere it would
 // only smooth the flow (the Buchner plateau falls from 0.36 to 0.28 ρgH with it).
 double default_xsph_epsilon(const scene::Scene& s) {
-  const bool soil = std::any_of(s.slides.begin(), s.slides.end(), [](const scene::Slide& sl) {
-    return std::holds_alternative<scene::DruckerPrager>(sl.material);
-  });
-  return soil && !s.water.regions.empty() && s.numerics.coupling == scene::Coupling::Interface
-             ? d::xsph_epsilon_interface
-             : 0.0;
+  return water_meets_soil_at_an_interface(s) ? d::xsph_epsilon_interface : 0.0;
+}
+
+// The gated separation by default at the same place: without it the phases interleave and
+// water ends up inside the slide (117 particles in the slow slide at Δx = 1 cm by 2 s, 1 with
+// it; docs/solver.md). Its gate keeps it off wherever the interface is where it should be.
+double default_interface_separation(const scene::Scene& s) {
+  return water_meets_soil_at_an_interface(s) ? d::interface_separation : 0.0;
 }
 
 // The consistent stress diffusion by default where a slide is cohesive: the plain form relaxes
@@ -246,6 +255,7 @@ scene::Scene to_scene(const v1::Scenario& s) {
              r.sample_interval() != 0.0 ? r.sample_interval() : d::sample_interval, r.threads()};
   out.numerics = numerics(s.numerics());
   if (!s.numerics().has_xsph_epsilon()) out.numerics.xsph_epsilon = default_xsph_epsilon(out);
+  if (!s.numerics().has_interface_separation()) out.numerics.interface_separation = default_interface_separation(out);
   if (s.numerics().stress_regularisation() == v1::STRESS_REGULARISATION_UNSPECIFIED) {
     out.numerics.stress_regularisation = default_stress_regularisation(out);
   }

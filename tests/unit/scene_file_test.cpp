@@ -127,19 +127,37 @@ TEST(SceneFile, OverridesSetFieldsBeforeParsing) {
   EXPECT_EQ(r.scenario.numerics().kernel(), v1::KERNEL_WENDLAND_C2);
 }
 
+// A bundled scene's numerics after the defaults are filled in.
+scene::Numerics bundled_numerics(const std::string& file, const std::vector<std::string>& overrides) {
+  const auto r = load_scene_file((fs::path(LANDSLIDE_SOURCE_DIR) / "scenes" / file).string(), overrides);
+  EXPECT_TRUE(r.ok()) << file;
+  return to_scene(r.scenario).numerics;
+}
+
 // XSPH is on by default only where water meets soil under the interface coupling.
 TEST(SceneFile, XsphDefaultsToTheInterfaceWithSoilOnly) {
-  const fs::path scenes = fs::path(LANDSLIDE_SOURCE_DIR) / "scenes";
-  auto epsilon = [&](const std::string& file, const std::vector<std::string>& overrides) {
-    const auto r = load_scene_file((scenes / file).string(), overrides);
-    EXPECT_TRUE(r.ok()) << file;
-    return to_scene(r.scenario).numerics.xsph_epsilon;
+  auto epsilon = [](const std::string& file, const std::vector<std::string>& overrides) {
+    return bundled_numerics(file, overrides).xsph_epsilon;
   };
   EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {}), 0.5);
   EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {"numerics.xsph_epsilon=0"}), 0.0);
   EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {"numerics.coupling=COUPLING_SEEPAGE"}), 0.0);
   EXPECT_DOUBLE_EQ(epsilon("dam_break_buchner.yaml", {}), 0.0);
   EXPECT_DOUBLE_EQ(epsilon("dam_break_buchner.yaml", {"numerics.xsph_epsilon=0.3"}), 0.3);
+  EXPECT_DOUBLE_EQ(epsilon("column_collapse_bui2008.yaml", {}), 0.0);
+}
+
+// So is the gated interface separation, and it stays off when a scene turns it off.
+TEST(SceneFile, InterfaceSeparationDefaultsToTheInterfaceWithSoilOnly) {
+  auto epsilon = [](const std::string& file, const std::vector<std::string>& overrides) {
+    return bundled_numerics(file, overrides).interface_separation;
+  };
+  EXPECT_DOUBLE_EQ(epsilon("slow_slide_submerged.yaml", {}), 1.0);
+  EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {}), 1.0);
+  EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {"numerics.interface_separation=0"}), 0.0);
+  EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {"numerics.interface_separation=0.3"}), 0.3);
+  EXPECT_DOUBLE_EQ(epsilon("fast_slide_subaerial.yaml", {"numerics.coupling=COUPLING_SEEPAGE"}), 0.0);
+  EXPECT_DOUBLE_EQ(epsilon("dam_break_buchner.yaml", {}), 0.0);
   EXPECT_DOUBLE_EQ(epsilon("column_collapse_bui2008.yaml", {}), 0.0);
 }
 

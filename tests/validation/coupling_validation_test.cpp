@@ -88,22 +88,23 @@ void expect_heap_at_rest(const std::vector<std::string>& overrides) {
   EXPECT_EQ(water_deeper_than_dx_in_soil(r), 0);
 }
 
+// The default interface coupling carries the unlike-pair separation (soil_water_coupling.hpp),
+// whose gate is closed where the interface is where it should be, so at its strongest it
+// leaves the heap as it was; the plain pair force alone holds the heap too.
 TEST(SubmergedSoil, StableHeapStaysPutAndMakesNoWave) { expect_heap_at_rest({}); }
-
-// The unlike-pair separation's gate (soil_water_coupling.hpp) is closed where the interface is
-// where it should be, so at its strongest it leaves the heap as it was.
-TEST(InterfaceSeparation, StableHeapStaysPutAndMakesNoWave) { expect_heap_at_rest({"numerics.interface_separation=1"}); }
+TEST(InterfaceSeparation, StableHeapStaysPutWithoutItToo) { expect_heap_at_rest({"numerics.interface_separation=0"}); }
 
 // ... and it keeps the water out of the slow slide (V8, Δx = 3 cm to 2 s), where the plain
 // interface coupling lets the phases interleave (15 water particles inside at the end, 117 at
 // 1 cm; docs/solver.md), without loading the slide: the front and the trough above it move as
 // in the plain run while nothing has mixed yet.
 TEST(InterfaceSeparation, KeepsTheWaterOutOfTheSlowSlideWithoutHoldingItBack) {
-  const std::vector<std::string> coarse = {"resolution.dx=0.03", "run.output_interval=0"};
-  std::vector<std::string> separated = coarse;
-  separated.push_back("numerics.interface_separation=1");
-  const auto plain = run_scene("scenes/slow_slide_submerged.yaml", coarse, 2);
+  const std::vector<std::string> separated = {"resolution.dx=0.03", "run.output_interval=0"};
+  std::vector<std::string> without = separated;
+  without.push_back("numerics.interface_separation=0");
+  const auto plain = run_scene("scenes/slow_slide_submerged.yaml", without, 2);
   const auto r = run_scene("scenes/slow_slide_submerged.yaml", separated, 2);
+  ASSERT_GT(r.config.water.interface_separation, 0.0);  // on by default
   ASSERT_EQ(r.outcome.status, sim::RunStatus::Completed) << (r.outcome.diagnostic ? r.outcome.diagnostic->message() : "");
   const auto& inside = r.series("water_in_slide");
   std::printf("water inside the slide: at most %.0f, at the end %.0f (without the separation %.0f)\n", max_of(inside),
