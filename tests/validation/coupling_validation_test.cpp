@@ -61,8 +61,10 @@ TEST(V9FastSlide, CoarseSlideMakesAHellerHagerWaveAndStopsInTheWater) {
   std::printf("soil kinetic energy: peak %.1f J/m, at t = %.2f s %.2f J/m\n", peak, energy.t.back(), last);
   EXPECT_LT(last, 0.05 * peak);
 
-  // The target is none; the plunge wraps a few water particles into the slide at this
-  // resolution (docs/solver.md, Known weaknesses), so the test holds the line at 0.1 %.
+  // The target is none. With the interface separation (the default) this run has none (0 of
+  // 4605 on 2026-12-23), but a water particle the plunge wraps into the slide is a matter of
+  // chance at the particle scale (docs/solver.md, Known weaknesses), so the test holds the
+  // line at 0.1 %.
   const int inside = water_deeper_than_dx_in_soil(r);
   std::printf("water particles more than dx inside the slide: %d of %zu\n", inside, r.sim->fluid_count());
   EXPECT_LE(inside, static_cast<int>(1e-3 * static_cast<double>(r.sim->fluid_count())));
