@@ -16,7 +16,7 @@
 #                                # snapshots and gauges, the slide models, H1/H5, speed against error)
 #                                # into docs/validation/; about 70 minutes;
 #                                # --reuse keeps unchanged runs from build/validation_runs/;
-#                                # --keep-seepage keeps the committed seepage rows (about half the time)
+#                                # --keep-seepage keeps the committed seepage rows (22 min instead of about 70)
 #   bash bench/run.sh spread     # the chance in one V7 run's a_M (bench/v7_spread.py: the base slide
 #                                # with its launch nudged by micrometres per second, 5 runs; --seepage
 #                                # for the seepage coupling; about 5 minutes); the report quotes it

@@ -16,7 +16,7 @@ Speed against error also takes in the water, soil and coupled benchmarks' commit
              in docs/validation/fine_v7.json, one entry per coupling, and shown by later reports too
   --keep-seepage
              take the seepage coupling's V7 and V10 rows from the committed report.json instead of
-             rerunning them (about half the time), for a change that leaves that coupling alone; the
+             rerunning them (about a third of the time), for a change that leaves that coupling alone; the
              report names the day they ran
   --text     only rewrite README.md from the committed report.json and the fine runs' files (after a
              change to the text); with --fine, run the fine cases first (the rest is not rerun)
@@ -266,10 +266,10 @@ def main():
     report["v7_seepage"] = {"rows": v7a_rows, "trend_slope": v7_sweep.trend_slope(v7a_rows),
                             "material": v7_sweep.SEEPAGE}
 
-    seepage_keys = [k for k in v10_dilatancy.CASES if k.endswith("_seepage")]
+    kept_v10 = {k: rows for k, rows in kept["v10"].items() if k.endswith("_seepage")} if kept else {}
     ran = v10_dilatancy.run(args.solver, args.work, args.reuse,
-                            cases=[k for k in v10_dilatancy.CASES if not (kept and k in seepage_keys)])
-    v10 = {k: kept["v10"][k] if k not in ran else ran[k] for k in v10_dilatancy.CASES}
+                            cases=[k for k in v10_dilatancy.CASES if k not in kept_v10])
+    v10 = {k: kept_v10[k] if k in kept_v10 else ran[k] for k in v10_dilatancy.CASES}
     for key, rows in v10.items():
         v10_dilatancy.plot(key, rows, os.path.join(OUT, f"v10_{key}.png"))
     report["v10"] = v10
