@@ -87,7 +87,8 @@ def fmt(v, scale=1.0, digits=2, suffix=""):
 
 def run_scene(solver, scene, threads, workdir, tag, reuse=False):
     """Writes a scene dict as <workdir>/<tag>.yaml and runs it like run_solver. With reuse, a run whose
-    scene file, result and summary are already there unchanged is not run again."""
+    scene file, result and summary are already there unchanged, and which ran to its end, is not run
+    again (an interrupted run's summary says "stopped")."""
     workdir = os.path.abspath(workdir)
     path = os.path.join(workdir, tag + ".yaml")
     text = yaml.safe_dump(scene, sort_keys=False)
@@ -97,8 +98,9 @@ def run_scene(solver, scene, threads, workdir, tag, reuse=False):
             if f.read() == text:
                 with open(summary) as g:
                     s = json.load(g)
-                s["result_file"] = os.path.join(workdir, tag + ".h5")
-                return s
+                if s.get("status") == "completed":
+                    s["result_file"] = os.path.join(workdir, tag + ".h5")
+                    return s
     with open(path, "w") as f:
         f.write(text)
     return run_solver(solver, path, [], threads, workdir, tag)

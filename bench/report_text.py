@@ -141,8 +141,10 @@ def _v7_spread():
 def _v10(v10):
     out = ["## V10: dilatancy study", "",
            "Both paper cases at ψ = 0, φ/3, φ/2 and φ under both plastic-potential forms (MODEL.md §1.3); "
-           "ψ = 0 is one run for both. Run-out: the leading edge's travel (its third particle, so one thrown "
-           "grain does not count). Deposit: the thickest column of soil above the bed at the end (2Δx "
+           "ψ = 0 is one run for both. Run-out: the travel of the slide's leading edge on its bed, the third "
+           "particle from the front among the soil within 3Δx of the bed (measured vertically), so that grains "
+           "riding the wave or thrown into the air do not count, nor one or two strays on the bed (since "
+           "2026-12-24; before, the third particle of all the soil). Deposit: the thickest column of soil above the bed at the end (2Δx "
            "columns). ε_v: the soil's mean volumetric strain ln(ρ₀/ρ) at the end, positive for dilation; the "
            "continuity density also falls wherever grains move apart, so a slide that spreads into a thin "
            "sheet or throws grains shows some at ψ = 0 too: compare the rows with each other, not with zero. "
@@ -190,12 +192,13 @@ def _hard(rows):
            "H1: the fast slide launched at 7 m/s (it meets the water at about 8 m/s). H5: 6 cm of water (3Δx) over "
            "a heap weakened to φ = 10° that slumps. Inside: water particles more than Δx inside the slide "
            "(soil share of the kernel sum above 0.9, in a full neighbourhood) at the end (target 0). "
+           "Drained: trades of trapped water out of the slide over the run (`numerics.interface_drainage`). "
            "Energy: the largest total energy over the initial (bounded: ≤ 1).", "",
-           "| case | Δx (m) | status | water particles | lost over a wall | inside | max front speed (m/s) | "
-           "E_max/E_0 |", "|---|---|---|---|---|---|---|---|"]
+           "| case | Δx (m) | status | water particles | lost over a wall | inside | drained | max front speed (m/s) | "
+           "E_max/E_0 |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         out.append(f"| {r['case']} | {r['dx']} | {r['status']} | {r['water']} | {r['lost']} | {r['water_inside']} | "
-                   f"{r['max_front_speed']:.2f} | {r['energy_max_over_initial']:.3f} |")
+                   f"{r.get('water_drained', '—')} | {r['max_front_speed']:.2f} | {r['energy_max_over_initial']:.3f} |")
     return out + [""]
 
 
@@ -205,17 +208,27 @@ def _fine(rows):
     out = ["## Fine resolution", "",
            "Both paper cases as bundled (Δx = 1 cm) to their end times, and H1 at the same Δx, run by "
            "`bash bench/run.sh report --fine` (kept in `fine_runs.json` with the day they ran). Lost: particles "
-           "thrown over a wall's top. Inside: water particles more than Δx inside the slide at the end. Energy: the "
+           "thrown over a wall's top. Inside: water particles more than Δx inside the slide at the end. Drained: "
+           "trades of trapped water out of the slide over the run. Energy: the "
            "largest total energy over the initial (bounded: ≤ 1). a_M as in V7 (the fast slide only).", "",
            "| case | Δx (m) | end (s) | status | particles | lost | steps | M particle-steps/s | a_M (m) | inside | "
-           "E_max/E_0 | run on |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "drained | E_max/E_0 | run on |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         a_m = f"{r['a_m']:.3f}" if "a_m" in r else "—"
         energy = f"{r['energy_max_over_initial']:.3f}" if "energy_max_over_initial" in r else "—"
         out.append(f"| {r['case']} | {r['dx']} | {r['end_time']} | {r['status']} | {r['particles']} | "
                    f"{r.get('lost', '—')} | {r['steps']} | {r['particle_steps_per_second'] / 1e6:.2f} | {a_m} | "
-                   f"{r['water_inside']} | {energy} | {r['date']} |")
+                   f"{r['water_inside']} | {r.get('water_drained', '—')} | {energy} | {r['date']} |")
     return out + [""]
+
+
+def _drained_total(report):
+    """How many trades of trapped water the interface runs of V7 and V10 made, per table."""
+    parts = [f"V7 {sum(r.get('water_drained', 0) for r in report['v7']['rows'])}"]
+    for key, rows in report["v10"].items():
+        if not key.endswith("_seepage"):
+            parts.append(f"V10 {key} {sum(r.get('water_drained', 0) for r in rows)}")
+    return ", ".join(parts)
 
 
 def markdown(report):
@@ -227,8 +240,10 @@ def markdown(report):
         "water, soil and coupled benchmark tables behind the speed-against-error figure are in "
         "`bench/results/` (`bash bench/run.sh`, `soil`, `coupled`). The numbers are also in `report.json`.", ""]
     if report.get("interface_separation"):
+        drainage = (", and the drainage of water the slide has closed round (`numerics.interface_drainage`; "
+                    "trades over each table's runs: " + _drained_total(report) + ")") if report.get("interface_drainage") else ""
         lines += ["The interface coupling (B) ran with its defaults: XSPH ε = 0.5 beside the slide and the gated "
-                  "unlike-pair separation ε = 1 (`numerics.interface_separation`, docs/solver.md).", ""]
+                  "unlike-pair separation ε = 1 (`numerics.interface_separation`, docs/solver.md)" + drainage + ".", ""]
     else:
         lines += ["The interface coupling's V7, V10, slide-model and hard-case runs here predate its gated "
                   "unlike-pair separation default (2026-12-23): they ran without it (`numerics.interface_separation` "

@@ -70,17 +70,30 @@ def runs(case):
     return out
 
 
+# The front is sought among the soil within this many spacings above the bed (measured vertically):
+# grains that ride the wave or are thrown into the air are no part of the slide's run-out.
+BED_BAND = 3.0
+
+
+def bed_front(case, soil_position):
+    """The slide's leading edge on its bed: the third soil particle from the front among those within
+    BED_BAND spacings above the bed, so that one or two stray grains on the bed do not count either;
+    NaN if fewer than three are there."""
+    x, y = soil_position[:, 0], soil_position[:, 1]
+    on_bed = np.sort(x[y - case.bed(x) < BED_BAND * case.dx])
+    if len(on_bed) < 3:
+        return float("nan")
+    return float(on_bed[-3] if case.front_sign > 0 else on_bed[2])
+
+
 def measure(case, result_file, density0):
     with h5py.File(result_file, "r") as f:
         snaps = f["snapshots"]
         t, front = [], []
         for k in sorted(snaps.keys(), key=int):
             g = snaps[k]
-            soil = g["phase"][:] == 1
-            x = np.sort(g["position"][:][soil][:, 0])
             t.append(float(g.file.attrs["time"]))
-            # The third particle from the leading edge, so that one thrown grain does not count.
-            front.append(float(x[-3] if case.front_sign > 0 else x[2]))
+            front.append(bed_front(case, g["position"][:][g["phase"][:] == 1]))
         last = snaps[str(max(int(k) for k in snaps.keys()))]
         soil = last["phase"][:] == 1
         pos = last["position"][:][soil]
@@ -118,6 +131,7 @@ def run(solver, workdir, reuse=False, cases=tuple(CASES), threads=2):
                 continue
             row.update(measure(case, s["result_file"], scene["slides"][0]["drucker_prager"]["density"]))
             row.update({"status": s.get("status"), "wall_seconds": s["wall_seconds"],
+                        "water_drained": s.get("water_drained", 0),
                         "particles": s["particles"]["total"], "result_file": s["result_file"]})
             rows.append(row)
             print(f"V10 {key} psi={psi:.1f} {form}: run-out {row['runout']:.3f} m, deposit "

@@ -73,7 +73,7 @@ def run(solver, workdir, dx, reuse=False, slides=SLIDES, threads=2, seepage=Fals
                      "a_m_error_front_contact": a_m / hh.max_amplitude(p_front, slide.depth) - 1.0,
                      "particles": s["particles"]["total"],
                      "wall_seconds": s["wall_seconds"], "particle_steps_per_second": s["particle_steps_per_second"],
-                     "result_file": s["result_file"]})
+                     "water_drained": s.get("water_drained", 0), "result_file": s["result_file"]})
         r = rows[-1]
         print(f"V7{' (seepage)' if seepage else ''} {slide.name}: V_s {r['impact_speed']:.2f} m/s, P {r['P']:.2f}, a_M {a_m:.3f} m vs "
               f"{a_formula:.3f} m ({100 * r['a_m_error']:+.0f} %), {s['wall_seconds']:.0f} s", flush=True)

@@ -75,7 +75,8 @@ def hard_cases(solver, work, dx, reuse):
                      "water": s["particles"]["water"], "lost": s["particles"].get("lost", 0),
                      "water_inside": water_inside_slide(s["result_file"]),
                      "max_front_speed": float(np.nanmax(front[:, 1])),
-                     "energy_max_over_initial": float(np.max(total) / total[0]), "wall_seconds": s["wall_seconds"]})
+                     "energy_max_over_initial": float(np.max(total) / total[0]), "wall_seconds": s["wall_seconds"],
+                     "water_drained": s.get("water_drained", 0)})
         r = rows[-1]
         print(f"{name}: {r['status']}, {r['water_inside']} water inside the slide, E_max/E_0 "
               f"{r['energy_max_over_initial']:.3f}", flush=True)
@@ -131,7 +132,7 @@ def fine_runs(solver, work, reuse):
                "steps": s["steps"],
                "wall_seconds": s["wall_seconds"], "particle_steps_per_second": s["particle_steps_per_second"],
                "water_inside": water_inside_slide(s["result_file"]),
-               "date": run_date(s["result_file"])}
+               "water_drained": s.get("water_drained", 0), "date": run_date(s["result_file"])}
         with h5py.File(s["result_file"], "r") as f:
             if "probes/energy" in f:
                 total = f["probes/energy/value"][:, 2]  # columns kinetic, potential, total
@@ -140,10 +141,18 @@ def fine_runs(solver, work, reuse):
             import heller_hager
             row["a_m"] = heller_hager.max_crest(s["result_file"], gauges)[0]
         rows.append(row)
-        print(f"fine {key}: {row['status']}, {row['steps']} steps, {row['wall_seconds']:.0f} s", flush=True)
+        print(f"fine {key}: {row['status']}, {row['steps']} steps, {row['wall_seconds']:.0f} s, {row['water_inside']} "
+              f"inside, {row['water_drained']} drained", flush=True)
     with open(os.path.join(OUT, "fine_runs.json"), "w") as f:
         json.dump(rows, f, indent=1)
     return rows
+
+
+def has_drainage(result_file):
+    """Whether the run's physics plan held the drainage of trapped water (the default since
+    2026-12-24)."""
+    with h5py.File(result_file, "r") as f:
+        return "drainage of trapped water" in str(f.attrs.get("physics", ""))
 
 
 def has_separation(result_file):
@@ -258,6 +267,7 @@ def main():
         report["seepage_kept_from"] = kept.get("seepage_kept_from") or kept["date"]
     v7_rows = v7_sweep.run(args.solver, args.work, v7_dx, args.reuse)
     report["interface_separation"] = has_separation(v7_rows[0]["result_file"])
+    report["interface_drainage"] = has_drainage(v7_rows[0]["result_file"])
     v7a_rows = kept["v7_seepage"]["rows"] if kept else v7_sweep.run(args.solver, args.work, v7_dx, args.reuse,
                                                                      seepage=True)
     v7_sweep.plot([(v7_rows, "interface coupling (B)"), (v7a_rows, "seepage coupling (A)")],

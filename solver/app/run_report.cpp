@@ -42,6 +42,7 @@ std::string summary_json(const sim::Simulation<2>& sim, const probes::ProbeSet<2
   o += ",\"particles\":{\"total\":" + std::to_string(sim.size()) + ",\"water\":" + std::to_string(sim.fluid_count()) +
        ",\"soil\":" + std::to_string(sim.soil_count()) +
        ",\"wall\":" + std::to_string(sim.size() - sim.fluid_count() - sim.soil_count()) + ",\"lost\":" + std::to_string(sim.lost_count()) + "}";
+  o += ",\"water_drained\":" + std::to_string(sim.drained_count());
   o += ",\"steps\":" + std::to_string(sim.step_count()) + ",\"steps_this_run\":" + std::to_string(outcome.steps);
   o += ",\"simulated_time\":" + num(sim.time()) + ",\"wall_seconds\":" + num(outcome.wall_seconds);
   o += ",\"particle_steps_per_second\":" + num(outcome.particle_steps_per_second);
@@ -89,6 +90,11 @@ std::string summary_text(const sim::Simulation<2>& sim, const probes::ProbeSet<2
   if (sim.lost_count() > 0) {
     std::snprintf(buf, sizeof buf, "  %lld particles left the domain through its open top and were removed\n",
                   static_cast<long long>(sim.lost_count()));
+    o += buf;
+  }
+  if (sim.drained_count() > 0) {
+    std::snprintf(buf, sizeof buf, "  %lld trades moved water the slide had closed round out of it (interface_drainage)\n",
+                  static_cast<long long>(sim.drained_count()));
     o += buf;
   }
   for (const auto& s : probes.series()) {

@@ -161,6 +161,8 @@ std::int64_t get_attr_i64(hid_t obj, const std::string& name) {
   return v;
 }
 
+bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
+
 std::string get_attr_str(hid_t obj, const std::string& name) {
   H5Handle attr(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
   H5Handle type(check(H5Tcopy(H5T_C_S1), "copy string type"), H5Tclose);

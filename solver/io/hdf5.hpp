@@ -63,5 +63,6 @@ void set_attr(hid_t obj, const std::string& name, const std::string& value);  //
 double get_attr_f64(hid_t obj, const std::string& name);
 std::int64_t get_attr_i64(hid_t obj, const std::string& name);
 std::string get_attr_str(hid_t obj, const std::string& name);
+bool has_attr(hid_t obj, const std::string& name);
 
 }  // namespace landslide::io

@@ -144,6 +144,7 @@ void RunFiles<D>::checkpoint(const sim::Simulation<D>& sim, const probes::ProbeS
     set_attr(file.get(), "time", sim.time());
     set_attr(file.get(), "dt", sim.dt());
     set_attr(file.get(), "step", static_cast<std::int64_t>(sim.step_count()));
+    set_attr(file.get(), "water_drained", sim.drained_count());
     set_attr(file.get(), "particles", static_cast<std::int64_t>(store.size()));
     set_attr(file.get(), "dimension", static_cast<std::int64_t>(D));
     H5Handle fields = create_group(file.get(), "fields");
@@ -200,7 +201,9 @@ void restore_checkpoint(const std::string& path, const std::string& scenario_jso
     s.t = read_f64(g.get(), "t");
     s.values = read_f64(g.get(), "values");
   }
-  sim.restore(get_attr_f64(file.get(), "time"), get_attr_f64(file.get(), "dt"), get_attr_i64(file.get(), "step"));
+  // Checkpoints from before the drainage (2026-12-24) have no count: none had drained.
+  const std::int64_t drained = has_attr(file.get(), "water_drained") ? get_attr_i64(file.get(), "water_drained") : 0;
+  sim.restore(get_attr_f64(file.get(), "time"), get_attr_f64(file.get(), "dt"), get_attr_i64(file.get(), "step"), drained);
 }
 
 template <int D>
@@ -223,6 +226,7 @@ void RunFiles<D>::write_result(const sim::Simulation<D>& sim, const probes::Prob
     set_attr(f, "particles", static_cast<std::int64_t>(sim.size()));
     set_attr(f, "water_particles", static_cast<std::int64_t>(sim.fluid_count()));
     set_attr(f, "lost_particles", static_cast<std::int64_t>(sim.lost_count()));
+    set_attr(f, "water_drained", sim.drained_count());
     set_attr(f, "particle_steps_per_second", outcome.particle_steps_per_second);
     set_attr(f, "physics", join(meta_.physics));
     set_attr(f, "kernel", meta_.kernel);

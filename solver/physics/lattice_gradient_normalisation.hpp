@@ -39,6 +39,25 @@ double lattice_gradient_moment(const Kernel& kernel, double dx) {
   return -std::pow(dx, D) * sum;
 }
 
+// Σ_{k ≠ 0} W(|k| Δx): the kernel sum around a particle of a full lattice of spacing dx, itself
+// left out (the reference a neighbourhood's fullness is measured against).
+template <int D, typename Kernel>
+double lattice_kernel_sum(const Kernel& kernel, double dx) {
+  const int reach = static_cast<int>(std::ceil(Kernel::support * kernel.h / dx));
+  std::array<int, D> k;
+  k.fill(-reach);
+  double sum = 0.0;
+  while (true) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) r2 += double(k[d]) * k[d];
+    if (r2 > 0.0) sum += kernel.w(std::sqrt(r2) * dx);
+    int d = 0;
+    while (d < D && ++k[d] > reach) k[d++] = -reach;
+    if (d == D) break;
+  }
+  return sum;
+}
+
 // The kernel with its gradient divided by its lattice moment.
 template <int D, typename Kernel>
 Kernel normalised_on_lattice(Kernel kernel, double dx) {

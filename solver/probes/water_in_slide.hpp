@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "physics/cubic_spline.hpp"
+#include "physics/lattice_gradient_normalisation.hpp"
 #include "scene/particle_layout.hpp"
 #include "sph/cell_grid.hpp"
 #include "sph/particle_store.hpp"
@@ -30,17 +31,8 @@ class WaterInSlide {
   static constexpr double kFullness = 0.75;
 
   WaterInSlide(double dx, const sph::Vec<D>& grid_lo, const sph::Vec<D>& grid_hi)
-      : h_(kSmoothingRatio * dx), kernel_(h_), lo_(grid_lo), hi_(grid_hi) {
-    const int reach = static_cast<int>(std::ceil(2.0 * kSmoothingRatio));
-    for (int a = -reach; a <= reach; ++a) {
-      for (int b = -reach; b <= reach; ++b) {
-        for (int c = (D == 3 ? -reach : 0); c <= (D == 3 ? reach : 0); ++c) {
-          const double r = dx * std::sqrt(static_cast<double>(a * a + b * b + c * c));
-          if (r > 0.0 && r < 2.0 * h_) full_ += kernel_.w(r);
-        }
-      }
-    }
-  }
+      : h_(kSmoothingRatio * dx), kernel_(h_), lo_(grid_lo), hi_(grid_hi),
+        full_(physics::lattice_kernel_sum<D>(kernel_, dx)) {}
 
   // The count over the water particles inside [lo, hi]. Bins the particles on its own grid (the
   // run's is stale once the store is re-sorted), allocated at the first call.
@@ -73,7 +65,7 @@ class WaterInSlide {
   double h_;
   physics::CubicSpline<D> kernel_;
   sph::Vec<D> lo_, hi_;
-  double full_ = 0.0;
+  double full_;
   std::unique_ptr<sph::CellGrid<D>> grid_;
 };
 

@@ -186,6 +186,7 @@ struct Numerics {
   double artificial_stress_exponent = 0.0;
   double xsph_epsilon = 0.0;
   double interface_separation = 0.0;
+  bool interface_drainage = false;
   Coupling coupling = Coupling::Interface;
   int wall_layers = 0;  // 0 = enough for the kernel support
   int sort_interval = 0;

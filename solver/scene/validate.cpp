@@ -298,6 +298,11 @@ void check_numerics(Checker& c, const Scene& s) {
     // SEEPAGE lets the phases overlap and has no interface pair force to raise.
     c.warning("numerics.interface_separation", "has no effect under SEEPAGE coupling; it acts on INTERFACE pairs");
   }
+  if (n.interface_drainage && (n.interface_separation <= 0.0 || n.coupling == Coupling::Seepage)) {
+    // It reads the separation's shares, and SEEPAGE lets water into the slide by design.
+    c.warning("numerics.interface_drainage",
+              "has no effect without numerics.interface_separation > 0 under INTERFACE coupling");
+  }
   if (n.wall_layers < 0 || n.wall_layers > 10) {
     c.error("numerics.wall_layers", "must be in [0, 10] (got " + std::to_string(n.wall_layers) + ")");
   } else if (n.wall_layers > 0 && std::isfinite(n.smoothing_ratio)) {

@@ -181,6 +181,7 @@ scene::Numerics numerics(const v1::Numerics& n) {
                                                                       : d::artificial_stress_exponent;
   if (n.has_xsph_epsilon()) out.xsph_epsilon = n.xsph_epsilon();
   if (n.has_interface_separation()) out.interface_separation = n.interface_separation();
+  if (n.has_interface_drainage()) out.interface_drainage = n.interface_drainage();
   switch (n.coupling()) {
     case v1::COUPLING_SEEPAGE: out.coupling = scene::Coupling::Seepage; break;
     case v1::COUPLING_HYBRID: out.coupling = scene::Coupling::Hybrid; break;
@@ -256,6 +257,9 @@ scene::Scene to_scene(const v1::Scenario& s) {
   out.numerics = numerics(s.numerics());
   if (!s.numerics().has_xsph_epsilon()) out.numerics.xsph_epsilon = default_xsph_epsilon(out);
   if (!s.numerics().has_interface_separation()) out.numerics.interface_separation = default_interface_separation(out);
+  // Drainage is the separation's last resort (trapped_water_drainage.hpp): on wherever it is.
+  if (!s.numerics().has_interface_drainage()) out.numerics.interface_drainage =
+        out.numerics.interface_separation > 0.0 && out.numerics.coupling == scene::Coupling::Interface;
   if (s.numerics().stress_regularisation() == v1::STRESS_REGULARISATION_UNSPECIFIED) {
     out.numerics.stress_regularisation = default_stress_regularisation(out);
   }

@@ -81,6 +81,7 @@ struct PhysicsPlan {
   bool soil_water = false;              // both phases, coupled: interface (B) unless seepage
   bool seepage = false;                 // seepage coupling (A) instead of the interface
   bool separation = false;              // ... interface, with the unlike-pair separation on
+  bool drainage = false;                // ... and trapped water drained out of the slide
   bool xsph = false;                    // the water drifts with its XSPH-averaged velocity
   std::vector<std::string> describe() const;
 };

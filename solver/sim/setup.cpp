@@ -45,6 +45,7 @@ std::vector<std::string> PhysicsPlan::describe() const {
     terms.emplace_back("soil-water: interface coupling (B), soil as a moving Adami wall, symmetric pressure + viscous pair forces");
   }
   if (separation) terms.emplace_back("soil-water: unlike-pair separation, gated by each particle's share of the other phase");
+  if (drainage) terms.emplace_back("soil-water: drainage of trapped water (a water particle more than dx inside trades places with the soil above it)");
   if (seepage) {
     terms.emplace_back("soil-water: seepage coupling (A), interpenetrating phases, porosity-weighted pressure, Darcy/Ergun drag (relaxed)");
   }
@@ -255,6 +256,7 @@ Setup2 setup_2d(const scene::Scene& s, int threads, bool settle, const SettlingW
   c.plan.soil_water = c.plan.water && c.plan.soil;
   c.plan.seepage = c.plan.soil_water && s.numerics.coupling == scene::Coupling::Seepage;
   c.plan.separation = c.plan.soil_water && !c.plan.seepage && w.interface_separation > 0.0;
+  c.plan.drainage = c.plan.separation && s.numerics.interface_drainage;
   // Ergun's viscosity: the laminar model's, else water's at 20 °C.
   c.seepage = {w.mass, w.rho0, w.laminar && w.nu > 0.0 ? w.rho0 * w.nu : 1.0e-3, s.gravity.norm()};
   if (c.plan.soil) {

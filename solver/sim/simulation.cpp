@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -95,6 +96,8 @@ Simulation<D>::Simulation(Config<D> config, InitialParticles<D>&& init)
     std::copy(store_.f64(Field::Stress), store_.f64(Field::Stress) + n * K, store_.f64(Field::StressPred));
   }
   store_.allocate_all();
+  lattice_sum_ = config_.kernel == scene::Kernel::WendlandC2 ? physics::lattice_kernel_sum<D>(wendland_, config_.dx)
+                                                             : physics::lattice_kernel_sum<D>(cubic_, config_.dx);
   std::int32_t* id = store_.i32(Field::Id);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   for (std::size_t i = 0; i < n; ++i) {
@@ -137,10 +140,13 @@ void Simulation<D>::start_partial_density() {
 }
 
 template <int D>
-void Simulation<D>::restore(double time, double dt, std::int64_t step) {
+void Simulation<D>::restore(double time, double dt, std::int64_t step, std::int64_t drained) {
   time_ = eval_time_ = time;
   dt_ = dt;
   step_ = step;
+  drained_ = drained;
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  lost_ = std::count(phase, phase + store_.size(), static_cast<std::uint8_t>(scene::Phase::Lost));
 }
 
 template <int D>
@@ -486,6 +492,7 @@ std::optional<Diagnostic> Simulation<D>::step() {
   if (config_.plan.soil_shepard && (step_ + 1) % config_.shepard_interval == 0) shepard_stress();
   time_ += dt;
   if (config_.plan.rigid) rigid_body_velocity();
+  if (config_.plan.drainage) drain_trapped_water();
   ++step_;
 
   if (config_.sort_interval > 0 && step_ % config_.sort_interval == 0) {
@@ -493,6 +500,42 @@ std::optional<Diagnostic> Simulation<D>::step() {
     store_.permute(grid_.sorted());
   }
   return check_and_choose_dt();
+}
+
+// Trapped water trades places with the soil above it (trapped_water_drainage.hpp). At the step's
+// end the positions are those of its evaluation, so the grid and the water's shares of soil are
+// current. Serial in storage order, so the trades do not depend on the thread count; a trapped
+// particle is rare (none in most steps), and the screen is one compare per water particle.
+template <int D>
+void Simulation<D>::drain_trapped_water() {
+  const std::size_t n = store_.size();
+  Vec<D>* x = store_.vec(Field::Position);
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  const float* share = store_.f32(Field::InterfaceShare);
+  const std::uint8_t* body = store_.u8(Field::Body);
+  const physics::TrappedWaterDrainage rule{lattice_sum_, config_.dx};
+  auto drain = [&](const auto& kernel) {
+    const double support2 = std::pow(std::remove_cvref_t<decltype(kernel)>::support * config_.h, 2);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (phase[i] != kWater || !(share[i] > physics::TrappedWaterDrainage::kSlideShare)) continue;
+      double soil = 0.0, all = 0.0, best = 0.0;
+      std::size_t partner = n;
+      grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
+        const double w = kernel.w(std::sqrt(r2));
+        all += w;
+        if (phase[j] != kSoil) return;
+        soil += w;
+        if (config_.soil.materials[body[j]].rigid) return;  // a rigid body's particles keep their places
+        const double score = rule.partner_score<D>(Vec<D>(x[j] - x[i]), sph::kVertical);
+        if (score > best) best = score, partner = j;
+      });
+      if (partner == n || !rule.trapped(soil, all)) continue;
+      std::swap(x[i], x[partner]);
+      ++drained_;
+    }
+  };
+  if (config_.kernel == scene::Kernel::WendlandC2) drain(wendland_);
+  else drain(cubic_);
 }
 
 // A prescribed body's velocity is its keyframes' at the step's end, exactly: the kicks' trapezoid

@@ -16,6 +16,7 @@
 #include "physics/cubic_spline.hpp"
 #include "physics/rigid_body_contact.hpp"
 #include "physics/tait_eos.hpp"
+#include "physics/trapped_water_drainage.hpp"
 #include "physics/wendland_c2.hpp"
 #include "sim/config.hpp"
 #include "sim/diagnostic.hpp"
@@ -44,13 +45,15 @@ class Simulation {
   double dt() const { return dt_; }
   std::int64_t step_count() const { return step_; }
   std::int64_t lost_count() const { return lost_; }
+  // Trades of trapped water out of the slide so far (trapped_water_drainage.hpp).
+  std::int64_t drained_count() const { return drained_; }
 
   // Advances one step; a diagnostic means the guard stopped the run (state is not advanced
   // further and must not be written as a result).
   std::optional<Diagnostic> step();
 
   // For checkpoints: the scalars of the integrator state (fields live in particles()).
-  void restore(double time, double dt, std::int64_t step);
+  void restore(double time, double dt, std::int64_t step, std::int64_t drained);
 
  private:
   template <CouplingMode C, typename Kernel>
@@ -64,6 +67,7 @@ class Simulation {
   void start_partial_density();
   void rigid_body_rates();
   void rigid_body_velocity();
+  void drain_trapped_water();
 
   Config<D> config_;
   physics::TaitEos eos_;
@@ -79,6 +83,8 @@ class Simulation {
   std::int64_t step_ = 0;
   std::int64_t outside_ = 0;  // particles outside the grid at the last build
   std::int64_t lost_ = 0;     // water or soil taken out of the run after leaving through the open top
+  std::int64_t drained_ = 0;  // trades of trapped water out of the slide
+  double lattice_sum_ = 0.0;  // Σ W around a particle of a full lattice of spacing Δx (the run's kernel)
   std::optional<Diagnostic> initial_problem_;  // a bad initial state, reported by the first step()
 };
 

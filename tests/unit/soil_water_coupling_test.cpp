@@ -1,8 +1,12 @@
 // The interface coupling's pair force on a hand-computed water–soil pair.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "physics/cubic_spline.hpp"
+#include "physics/lattice_gradient_normalisation.hpp"
 #include "physics/soil_water_coupling.hpp"
+#include "physics/trapped_water_drainage.hpp"
 
 namespace landslide::physics {
 namespace {
@@ -113,6 +117,35 @@ TEST(SoilWaterCoupling, PorePressureLiftsSubmergedSoilByItsBuoyancy) {
   }
   EXPECT_NEAR(a.x(), 0.0, 1e-9);
   EXPECT_NEAR(a.y(), 1000.0 * 9.81 / rho_s, 0.02 * 1000.0 * 9.81 / rho_s);
+}
+
+// The full lattice's kernel sum that drainage and the water-in-slide probe measure fullness
+// against, cubic spline at h = 1.21Δx: within 2h = 2.42Δx lie 4 neighbours at Δx, 4 at √2Δx,
+// 4 at 2Δx and 8 at √5Δx, q = r/h = 0.8264, 1.1688, 1.6529, 1.8480, so by hand
+//   Σ W / σ = 4 (1 − 1.5q² + 0.75q³) + 4·¼(2 − q)³ + 4·¼(2 − q)³ + 8·¼(2 − q)³
+//           = 4·0.39884 + 4·0.14358 + 4·0.010455 + 8·0.00087812 = 2.21852,  σ = 10/(7π h²).
+TEST(TrappedWaterDrainage, LatticeKernelSumByHand) {
+  const double dx = 0.01, h = 1.21 * dx;
+  const double sigma = 10.0 / (7.0 * M_PI * h * h);
+  EXPECT_NEAR(lattice_kernel_sum<2>(CubicSpline<2>(h), dx) / sigma, 2.218516, 1e-5);
+}
+
+// Trapped: more than 90 % of a full neighbourhood's kernel sum is soil. The partner is soil
+// within 1.5Δx and 60° of straight above, the nearer the vertical the better.
+TEST(TrappedWaterDrainage, TrappedAndPartnerByHand) {
+  const double dx = 0.01;
+  const TrappedWaterDrainage rule{2.0, dx};
+  EXPECT_TRUE(rule.trapped(1.9, 2.0));    // share 0.95 of a full sum
+  EXPECT_FALSE(rule.trapped(1.7, 2.0));   // 0.85: at most Δx in (0.68 in a surface grain's place)
+  EXPECT_FALSE(rule.trapped(1.4, 1.45));  // 0.97 of a sparse one (0.725 full): a drop among grains
+  EXPECT_TRUE(rule.trapped(1.46, 1.5));   // 0.97 of 0.75 full
+  EXPECT_DOUBLE_EQ(rule.partner_score<2>(V2(0.0, dx), 1), 1.0);                     // straight above
+  EXPECT_NEAR(rule.partner_score<2>(V2(dx, dx), 1), std::sqrt(0.5), 1e-15);         // 45°, √2Δx
+  EXPECT_LT(rule.partner_score<2>(V2(dx, 0.5 * dx), 1), 0.0);                       // 63° from the vertical
+  EXPECT_LT(rule.partner_score<2>(V2(dx, 0.0), 1), 0.0);                            // beside
+  EXPECT_LT(rule.partner_score<2>(V2(0.0, -dx), 1), 0.0);                           // below
+  EXPECT_LT(rule.partner_score<2>(V2(0.0, 1.6 * dx), 1), 0.0);                      // beyond 1.5Δx
+  EXPECT_LT(rule.partner_score<2>(V2(0.0, 0.0), 1), 0.0);                           // itself
 }
 
 }  // namespace

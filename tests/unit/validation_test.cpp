@@ -139,6 +139,17 @@ TEST(Validation, InterfaceSeparationUnderSeepageIsAWarning) {
                      "numerics.interface_separation");
 }
 
+TEST(Validation, InterfaceDrainageWithoutTheSeparationIsAWarning) {
+  // The drainage reads the separation's shares: without them it would be ignored silently.
+  const std::string scene = source("scenes/slow_slide_submerged.yaml");
+  EXPECT_TRUE(scene::validate(load(scene, {"numerics.interface_drainage=true"})).issues.empty());
+  EXPECT_TRUE(scene::validate(load(scene, {"numerics.interface_separation=0"})).issues.empty());
+  expect_one_warning(scene::validate(load(scene, {"numerics.interface_separation=0", "numerics.interface_drainage=true"})),
+                     "numerics.interface_drainage");
+  expect_one_warning(scene::validate(load(scene, {"numerics.coupling=COUPLING_SEEPAGE", "numerics.interface_drainage=true"})),
+                     "numerics.interface_drainage");
+}
+
 TEST(Validation, AGaugeOverDryGroundIsAWarningOutsideTheDomainAnError) {
   // Shore (run-up) and dry-floor gauges are legitimate: they read NaN until water arrives.
   auto report = scene::validate(load(source("tests/scenes/base_valid.yaml"), {"gauges[0].x=0.5"}));

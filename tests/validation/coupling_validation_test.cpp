@@ -1,6 +1,6 @@
 // Soil–water interface coupling (MODEL.md §1.4 option B) at coarse resolution: the bundled fast
 // subaerial slide (V9) makes a wave of Heller & Hager's size, the water stops the slide and
-// next to no water ends up inside it; a submerged stable heap stays put; the hard cases H1 and
+// no water ends up inside it; a submerged stable heap stays put; the hard cases H1 and
 // H5 run stably. The finer runs are in bench/ (bash bench/run.sh coupled).
 #include <gtest/gtest.h>
 
@@ -61,13 +61,12 @@ TEST(V9FastSlide, CoarseSlideMakesAHellerHagerWaveAndStopsInTheWater) {
   std::printf("soil kinetic energy: peak %.1f J/m, at t = %.2f s %.2f J/m\n", peak, energy.t.back(), last);
   EXPECT_LT(last, 0.05 * peak);
 
-  // The target is none. With the interface separation (the default) this run has none (0 of
-  // 4605 on 2026-12-23), but a water particle the plunge wraps into the slide is a matter of
-  // chance at the particle scale (docs/solver.md, Known weaknesses), so the test holds the
-  // line at 0.1 %.
+  // The target is none: the separation keeps the water out and the drainage (both defaults)
+  // takes out what the plunge wraps in (0 of 4605 on 2026-12-24).
   const int inside = water_deeper_than_dx_in_soil(r);
-  std::printf("water particles more than dx inside the slide: %d of %zu\n", inside, r.sim->fluid_count());
-  EXPECT_LE(inside, static_cast<int>(1e-3 * static_cast<double>(r.sim->fluid_count())));
+  std::printf("water particles more than dx inside the slide: %d of %zu; %lld trades drained\n", inside,
+              r.sim->fluid_count(), static_cast<long long>(r.sim->drained_count()));
+  EXPECT_EQ(inside, 0);
 }
 
 // A dense heap with faces flatter than φ under still water stays put and makes no wave: its
@@ -99,7 +98,8 @@ TEST(InterfaceSeparation, StableHeapStaysPutWithoutItToo) { expect_heap_at_rest(
 // ... and it keeps the water out of the slow slide (V8, Δx = 3 cm to 2 s), where the plain
 // interface coupling lets the phases interleave (15 water particles inside at the end, 117 at
 // 1 cm; docs/solver.md), without loading the slide: the front and the trough above it move as
-// in the plain run while nothing has mixed yet.
+// in the plain run while nothing has mixed yet. With the drainage (on with the separation)
+// none is inside at any sample (1 at most with the separation alone).
 TEST(InterfaceSeparation, KeepsTheWaterOutOfTheSlowSlideWithoutHoldingItBack) {
   const std::vector<std::string> separated = {"resolution.dx=0.03", "run.output_interval=0"};
   std::vector<std::string> without = separated;
@@ -111,7 +111,7 @@ TEST(InterfaceSeparation, KeepsTheWaterOutOfTheSlowSlideWithoutHoldingItBack) {
   const auto& inside = r.series("water_in_slide");
   std::printf("water inside the slide: at most %.0f, at the end %.0f (without the separation %.0f)\n", max_of(inside),
               inside.values.back(), plain.series("water_in_slide").values.back());
-  EXPECT_LE(max_of(inside), 1.0);
+  EXPECT_EQ(max_of(inside), 0.0);
   EXPECT_EQ(water_deeper_than_dx_in_soil(r), static_cast<int>(inside.values.back()));
   auto at = [](const probes::Series& s, double t) {
     std::size_t k = 0;
@@ -124,6 +124,49 @@ TEST(InterfaceSeparation, KeepsTheWaterOutOfTheSlowSlideWithoutHoldingItBack) {
               front, plain_front, trough, plain_trough);
   EXPECT_NEAR(front, plain_front, r.config.dx);
   EXPECT_NEAR(trough, plain_trough, 1e-3);
+}
+
+// A water particle that the slide has closed round drains out of it (trapped_water_drainage.hpp).
+// Planted here: in the heap at rest, a grain five rows under its top (at x = 1.01 m, y = 0.09 m,
+// the top at 0.19 m) trades places with a water particle at the same height beside the heap,
+// so the water particle sits in a one-site hole with soil all round. The drainage (on by
+// default with the separation) trades it upward one site a step until it is out; without it
+// nothing moves it, and it is still inside at the end.
+struct Pocket {
+  int inside;            // water more than Δx inside the heap at the end
+  std::int64_t drained;  // trades
+  double height_above_top;  // the planted particle's height above the heap's top, y − 0.19 m
+};
+Pocket plant_a_pocket_and_run(const std::vector<std::string>& overrides) {
+  std::vector<std::string> o = overrides;
+  o.push_back("run.end_time=0.02");
+  SceneRun r = prepare_scene("tests/scenes/submerged_heap.yaml", o, 2);
+  const std::int32_t id = plant_water_pocket(r, {1.01, 0.09}, {0.21, 0.09});
+  auto& store = r.sim->particles();
+  sim::Observer<2> quiet;
+  r.outcome = sim::run(*r.sim, *r.probes, static_cast<sim::Output<2>*>(nullptr), quiet);
+  EXPECT_EQ(r.outcome.status, sim::RunStatus::Completed);
+  Pocket out{water_deeper_than_dx_in_soil(r), r.sim->drained_count(), 0.0};
+  const std::int32_t* ids = store.i32(sph::Field::Id);
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    if (ids[i] == id) out.height_above_top = store.vec(sph::Field::Position)[i][1] - 0.19;
+  }
+  return out;
+}
+
+TEST(InterfaceDrainage, WaterTheSlideHasClosedRoundDrainsOutOfIt) {
+  const Pocket drained = plant_a_pocket_and_run({});
+  const Pocket kept = plant_a_pocket_and_run({"numerics.interface_drainage=false"});
+  std::printf("with drainage: %d inside, %lld trades, the pocket %.3f m above the top; without: %d inside, %.3f m\n",
+              drained.inside, static_cast<long long>(drained.drained), drained.height_above_top, kept.inside,
+              kept.height_above_top);
+  EXPECT_EQ(kept.inside, 1);
+  EXPECT_EQ(kept.drained, 0);
+  EXPECT_LT(kept.height_above_top, -0.05);  // where it was planted, 0.1 m down
+  EXPECT_EQ(drained.inside, 0);
+  EXPECT_GE(drained.drained, 4);            // five rows to the top, fewer if the last is only partly soil
+  EXPECT_LE(drained.drained, 6);
+  EXPECT_GT(drained.height_above_top, -0.03);  // within the top row or above it
 }
 
 // Total energy (water and soil, kinetic + potential) never rises above its start: the hard
@@ -167,7 +210,7 @@ TEST(H1FastestSlide, EightMetresPerSecondImpactRunsStably) {
   EXPECT_GT(max_of(r.series("front"), 1), 6.5);
   const int inside = water_deeper_than_dx_in_soil(r);
   std::printf("water particles more than dx inside the slide: %d of %zu\n", inside, r.sim->fluid_count());
-  EXPECT_LE(inside, std::max(1, static_cast<int>(5e-4 * static_cast<double>(r.sim->fluid_count()))));
+  EXPECT_EQ(inside, 0);
   expect_energy_bounded(r);
 }
 

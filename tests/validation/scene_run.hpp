@@ -49,6 +49,28 @@ inline SceneRun prepare_scene(const std::string& rel, const std::vector<std::str
   return r;
 }
 
+// Plants a pocket of water in a slide: the soil particle nearest soil_at trades places with the
+// water particle nearest water_at (give both at one height, so the pocket has the pressure of
+// where it came from). Returns the water particle's id.
+inline std::int32_t plant_water_pocket(SceneRun& r, const sph::Vec<2>& soil_at, const sph::Vec<2>& water_at) {
+  auto& store = r.sim->particles();
+  sph::Vec<2>* x = store.vec(sph::Field::Position);
+  const std::uint8_t* phase = store.u8(sph::Field::Phase);
+  auto nearest = [&](scene::Phase ph, const sph::Vec<2>& at) {
+    std::size_t best = store.size();
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      if (phase[i] == static_cast<std::uint8_t>(ph) &&
+          (best == store.size() || (x[i] - at).squaredNorm() < (x[best] - at).squaredNorm())) {
+        best = i;
+      }
+    }
+    return best;
+  };
+  const std::size_t grain = nearest(scene::Phase::Soil, soil_at), water = nearest(scene::Phase::Water, water_at);
+  std::swap(x[grain], x[water]);
+  return store.i32(sph::Field::Id)[water];
+}
+
 inline SceneRun run_scene(const std::string& rel, const std::vector<std::string>& overrides, int threads = 1,
                           sim::Output<2>* output = nullptr) {
   SceneRun r = prepare_scene(rel, overrides, threads);

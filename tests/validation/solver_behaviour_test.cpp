@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <functional>
 #include <filesystem>
 
 #include "io/hdf5.hpp"
@@ -59,14 +60,21 @@ io::RunMetadata metadata() {
 
 // Runs a scene continuously and again interrupted at t_stop and resumed from the checkpoint;
 // the two end states and the named probe's series must be identical.
+// `start` changes the prepared state of both runs before they start (the resumed run takes
+// its state from the checkpoint).
 void expect_resume_bit_for_bit(const std::string& scene, const std::vector<std::string>& overrides, double t_stop,
-                               const std::string& probe, const std::string& tag) {
+                               const std::string& probe, const std::string& tag,
+                               const std::function<void(SceneRun&)>& start = [](SceneRun&) {}) {
   const fs::path dir = temp_dir(tag);
-  const auto continuous = run_scene(scene, overrides, 2);
+  auto continuous = prepare_scene(scene, overrides, 2);
+  start(continuous);
+  sim::Observer<2> quiet;
+  continuous.outcome = sim::run(*continuous.sim, *continuous.probes, static_cast<sim::Output<2>*>(nullptr), quiet);
   ASSERT_EQ(continuous.outcome.status, sim::RunStatus::Completed);
 
   // Interrupted at t_stop: the stop writes a checkpoint.
   auto first = prepare_scene(scene, overrides, 2);
+  start(first);
   io::RunFiles<2> files((dir / "r.h5").string(), metadata());
   StopAfter stop(*first.sim, t_stop);
   const auto stopped = sim::run(*first.sim, *first.probes, &files, stop);
@@ -76,10 +84,14 @@ void expect_resume_bit_for_bit(const std::string& scene, const std::vector<std::
   auto resumed = prepare_scene(scene, overrides, 2);
   io::restore_checkpoint(files.checkpoint_path(), metadata().scenario_json, *resumed.sim, *resumed.probes);
   EXPECT_EQ(resumed.sim->step_count(), first.sim->step_count());
-  sim::Observer<2> quiet;
+  EXPECT_EQ(resumed.sim->drained_count(), first.sim->drained_count());
+  std::printf("stopped after step %lld (%lld trades of trapped water); the continuous run made %lld\n",
+              static_cast<long long>(first.sim->step_count()), static_cast<long long>(first.sim->drained_count()),
+              static_cast<long long>(continuous.sim->drained_count()));
   ASSERT_EQ(sim::run(*resumed.sim, *resumed.probes, &files, quiet).status, sim::RunStatus::Completed);
 
   expect_identical_state(*continuous.sim, *resumed.sim);
+  EXPECT_EQ(continuous.sim->drained_count(), resumed.sim->drained_count());
   const auto& a = continuous.series(probe);
   const auto& b = resumed.series(probe);
   EXPECT_EQ(a.t, b.t);
@@ -139,6 +151,15 @@ const std::vector<std::string> kCoarseSlowSlide = {"resolution.dx=0.04", "run.en
 TEST(Checkpoint, ResumedSeparatedRunEqualsContinuousRunBitForBit) {
   expect_resume_bit_for_bit("scenes/slow_slide_submerged.yaml", with_separation(kCoarseSlowSlide), 0.8,
                             "g_above_slide", "checkpoint_separation");
+}
+
+// The drainage of trapped water reads the water's shares and moves particles: a run stopped
+// while a planted pocket drains (five trades, one a step from the first; stopped after three) resumes
+// into the continuous one.
+TEST(Checkpoint, ResumedDrainingRunEqualsContinuousRunBitForBit) {
+  expect_resume_bit_for_bit("tests/scenes/submerged_heap.yaml", {"run.end_time=0.01"}, 0.0002, "water_in_heap",
+                            "checkpoint_drainage",
+                            [](SceneRun& r) { plant_water_pocket(r, {1.01, 0.09}, {0.21, 0.09}); });
 }
 
 TEST(Checkpoint, RefusesAnotherScenario) {
