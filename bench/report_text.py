@@ -248,9 +248,11 @@ def markdown(report):
         lines += ["The interface coupling's V7, V10, slide-model and hard-case runs here predate its gated "
                   "unlike-pair separation default (2026-12-23): they ran without it (`numerics.interface_separation` "
                   "0). The fine runs' table says the day each of those ran.", ""]
-    if report.get("seepage_kept_from"):
-        lines += [f"The seepage coupling's V7 and V10 rows are those of the report of {report['seepage_kept_from']} "
-                  "(`--keep-seepage`: the change this regeneration followed left that coupling alone).", ""]
+    names = {"v7": "the interface coupling's V7 rows", "v7_seepage": "the seepage coupling's V7 rows",
+             "v10_seepage": "the seepage coupling's V10 rows", "hard_cases": "the hard cases' rows"}
+    for section, day in report.get("kept", {}).items():
+        lines += [f"{names[section][0].upper() + names[section][1:]} are those of the report of {day} (`--keep "
+                  f"{section}`: the change this regeneration followed left them alone).", ""]
     lines += [
         "## The paper's cases: snapshots and gauges", "",
         "V8, the slow submerged sand slide (`scenes/slow_slide_submerged.yaml`, ψ = 0):", "",

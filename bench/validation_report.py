@@ -14,10 +14,11 @@ Speed against error also takes in the water, soil and coupled benchmarks' commit
   --fine-v7 seepage[,interface]
              also run the V7 sweep at dx = 1 cm under those couplings (about 70 minutes each); kept
              in docs/validation/fine_v7.json, one entry per coupling, and shown by later reports too
+  --keep v7,v7_seepage,v10_seepage,hard_cases
+             take those sections' rows from the committed report.json instead of rerunning them, for a
+             change that leaves them alone (the report names the day each ran)
   --keep-seepage
-             take the seepage coupling's V7 and V10 rows from the committed report.json instead of
-             rerunning them (about a third of the time), for a change that leaves that coupling alone; the
-             report names the day they ran
+             the same as --keep v7_seepage,v10_seepage (about a third of the time: 22 minutes)
   --text     only rewrite README.md from the committed report.json and the fine runs' files (after a
              change to the text); with --fine, run the fine cases first (the rest is not rerun)
 """
@@ -38,6 +39,7 @@ from bench_results import RESULTS, ROOT, cpu_model, run_scene
 from coupled_bench import water_inside_slide
 
 OUT = os.path.join(ROOT, "docs", "validation")
+KEEPABLE = ("v7", "v7_seepage", "v10_seepage", "hard_cases")
 
 
 def h1_scene(dx):
@@ -48,6 +50,15 @@ def h1_scene(dx):
     h1["slides"][0]["initial_velocity"] = {"x": 4.95, "y": -4.95}
     h1["run"].update({"end_time": 1.6, "output_interval": 1.6})
     return h1
+
+
+def kept_date(report, section):
+    """The day a section of a committed report ran (a report that kept it names that day)."""
+    if section in report.get("kept", {}):
+        return report["kept"][section]
+    if section.endswith("_seepage") and report.get("seepage_kept_from"):  # reports before --keep
+        return report["seepage_kept_from"]
+    return report["date"]
 
 
 def run_date(result_file):
@@ -234,6 +245,7 @@ def main():
     ap.add_argument("--fine-v7", default="", help="couplings, comma-separated: seepage, interface")
     ap.add_argument("--work", default=os.path.join(ROOT, "build", "validation_runs"))
     ap.add_argument("--text", action="store_true")
+    ap.add_argument("--keep", default="", help="sections, comma-separated: " + ", ".join(KEEPABLE))
     ap.add_argument("--keep-seepage", action="store_true")
     args = ap.parse_args()
     if args.text:
@@ -258,25 +270,27 @@ def main():
     report = {"date": datetime.datetime.utcnow().strftime("%Y-%m-%dT%H:%M:%SZ"), "cpu_model": cpu_model(),
               "cpus": os.cpu_count(), "quick": args.quick}
 
+    keep = {k for k in args.keep.split(",") if k} | ({"v7_seepage", "v10_seepage"} if args.keep_seepage else set())
+    if keep - set(KEEPABLE):
+        ap.error(f"--keep: unknown section in {args.keep!r} ({', '.join(KEEPABLE)})")
     kept = None
-    if args.keep_seepage:
+    if keep:
         with open(os.path.join(OUT, "report.json")) as f:
             kept = json.load(f)
         if kept["quick"] != args.quick:
-            ap.error("--keep-seepage: the committed report.json is not of the same --quick kind")
-        report["seepage_kept_from"] = kept.get("seepage_kept_from") or kept["date"]
-    v7_rows = v7_sweep.run(args.solver, args.work, v7_dx, args.reuse)
-    report["interface_separation"] = has_separation(v7_rows[0]["result_file"])
-    report["interface_drainage"] = has_drainage(v7_rows[0]["result_file"])
-    v7a_rows = kept["v7_seepage"]["rows"] if kept else v7_sweep.run(args.solver, args.work, v7_dx, args.reuse,
-                                                                     seepage=True)
+            ap.error("--keep: the committed report.json is not of the same --quick kind")
+        # The day each kept section ran: from the report it was kept in, if it was kept there too.
+        report["kept"] = {k: kept_date(kept, k) for k in sorted(keep)}
+    v7_rows = kept["v7"]["rows"] if "v7" in keep else v7_sweep.run(args.solver, args.work, v7_dx, args.reuse)
+    v7a_rows = kept["v7_seepage"]["rows"] if "v7_seepage" in keep else v7_sweep.run(args.solver, args.work, v7_dx,
+                                                                                    args.reuse, seepage=True)
     v7_sweep.plot([(v7_rows, "interface coupling (B)"), (v7a_rows, "seepage coupling (A)")],
                   os.path.join(OUT, "v7_sweep.png"), f"V7 sweep, Δx = {v7_dx} m")
     report["v7"] = {"rows": v7_rows, "trend_slope": v7_sweep.trend_slope(v7_rows)}
     report["v7_seepage"] = {"rows": v7a_rows, "trend_slope": v7_sweep.trend_slope(v7a_rows),
                             "material": v7_sweep.SEEPAGE}
 
-    kept_v10 = {k: rows for k, rows in kept["v10"].items() if k.endswith("_seepage")} if kept else {}
+    kept_v10 = {k: rows for k, rows in kept["v10"].items() if k.endswith("_seepage")} if "v10_seepage" in keep else {}
     ran = v10_dilatancy.run(args.solver, args.work, args.reuse,
                             cases=[k for k in v10_dilatancy.CASES if k not in kept_v10])
     v10 = {k: kept_v10[k] if k in kept_v10 else ran[k] for k in v10_dilatancy.CASES}
@@ -285,6 +299,8 @@ def main():
     report["v10"] = v10
 
     base = {key: next(r for r in rows if r["psi_deg"] == 0.0 and "failed" not in r) for key, rows in v10.items()}
+    report["interface_separation"] = has_separation(base["slow"]["result_file"])
+    report["interface_drainage"] = has_drainage(base["slow"]["result_file"])
     figs.snapshot_panels(base["slow"]["result_file"], [0.0, 0.4, 0.8, 2.0], os.path.join(OUT, "v8_snapshots.png"),
                          "V8 slow submerged slide (ψ = 0)", xlim=(0.0, 4.0), ylim=(0.0, 2.0))
     figs.gauge_traces(base["slow"]["result_file"], v10_dilatancy.CASES["slow"].gauges,
@@ -297,7 +313,8 @@ def main():
     report["slide_models"] = slide_models(args.solver, args.work, args.reuse, base["fast"])
     figs.slide_comparison(report["slide_models"], os.path.join(OUT, "slide_models.png"))
 
-    report["hard_cases"] = hard_cases(args.solver, args.work, 0.03 if args.quick else 0.02, args.reuse)
+    report["hard_cases"] = (kept["hard_cases"] if "hard_cases" in keep
+                            else hard_cases(args.solver, args.work, 0.03 if args.quick else 0.02, args.reuse))
     if args.fine:
         fine_runs(args.solver, args.work, args.reuse)
     fine_path = os.path.join(OUT, "fine_runs.json")

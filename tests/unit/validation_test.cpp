@@ -143,6 +143,7 @@ TEST(Validation, InterfaceDrainageWithoutTheSeparationIsAWarning) {
   // The drainage reads the separation's shares: without them it would be ignored silently.
   const std::string scene = source("scenes/slow_slide_submerged.yaml");
   EXPECT_TRUE(scene::validate(load(scene, {"numerics.interface_drainage=true"})).issues.empty());
+  EXPECT_TRUE(scene::validate(load(scene, {})).issues.empty());
   EXPECT_TRUE(scene::validate(load(scene, {"numerics.interface_separation=0"})).issues.empty());
   expect_one_warning(scene::validate(load(scene, {"numerics.interface_separation=0", "numerics.interface_drainage=true"})),
                      "numerics.interface_drainage");
