@@ -17,6 +17,7 @@
 #                                # into docs/validation/; about 70 minutes;
 #                                # --reuse keeps unchanged runs from build/validation_runs/;
 #                                # --keep-seepage keeps the committed seepage rows (22 min instead of about 70)
+#                                # --keep v7,v7_seepage,v10_seepage,hard_cases keeps those sections' committed rows
 #   bash bench/run.sh spread     # the chance in one V7 run's a_M (bench/v7_spread.py: the base slide
 #                                # with its launch nudged by micrometres per second, 5 runs; --seepage
 #                                # for the seepage coupling; about 5 minutes); the report quotes it

@@ -17,25 +17,30 @@
 
 namespace landslide::physics {
 
-// m for `kernel` (with grad_scale = 1) on the lattice of spacing dx in D dimensions.
-template <int D, typename Kernel>
-double lattice_gradient_moment(const Kernel& kernel, double dx) {
+// Calls f(k, |k|²) for every lattice offset k ≠ 0 with every |k_d| ≤ ⌈2h/Δx⌉ (the cube round the kernel's support).
+template <int D, typename Kernel, typename F>
+void for_each_lattice_offset(const Kernel& kernel, double dx, F&& f) {
   const int reach = static_cast<int>(std::ceil(Kernel::support * kernel.h / dx));
   std::array<int, D> k;
   k.fill(-reach);
-  double sum = 0.0;
   while (true) {
     double r2 = 0.0;
     for (int d = 0; d < D; ++d) r2 += double(k[d]) * k[d];
-    if (r2 > 0.0) {
-      const double r = std::sqrt(r2) * dx;
-      const double x0 = k[0] * dx;
-      sum += kernel.grad_factor(r) * x0 * x0;
-    }
+    if (r2 > 0.0) f(k, r2);
     int d = 0;
     while (d < D && ++k[d] > reach) k[d++] = -reach;
     if (d == D) break;
   }
+}
+
+// m for `kernel` (with grad_scale = 1) on the lattice of spacing dx in D dimensions.
+template <int D, typename Kernel>
+double lattice_gradient_moment(const Kernel& kernel, double dx) {
+  double sum = 0.0;
+  for_each_lattice_offset<D>(kernel, dx, [&](const std::array<int, D>& k, double r2) {
+    const double x0 = k[0] * dx;
+    sum += kernel.grad_factor(std::sqrt(r2) * dx) * x0 * x0;
+  });
   return -std::pow(dx, D) * sum;
 }
 
@@ -43,18 +48,8 @@ double lattice_gradient_moment(const Kernel& kernel, double dx) {
 // left out (the reference a neighbourhood's fullness is measured against).
 template <int D, typename Kernel>
 double lattice_kernel_sum(const Kernel& kernel, double dx) {
-  const int reach = static_cast<int>(std::ceil(Kernel::support * kernel.h / dx));
-  std::array<int, D> k;
-  k.fill(-reach);
   double sum = 0.0;
-  while (true) {
-    double r2 = 0.0;
-    for (int d = 0; d < D; ++d) r2 += double(k[d]) * k[d];
-    if (r2 > 0.0) sum += kernel.w(std::sqrt(r2) * dx);
-    int d = 0;
-    while (d < D && ++k[d] > reach) k[d++] = -reach;
-    if (d == D) break;
-  }
+  for_each_lattice_offset<D>(kernel, dx, [&](const std::array<int, D>&, double r2) { sum += kernel.w(std::sqrt(r2) * dx); });
   return sum;
 }
 
