@@ -18,7 +18,8 @@
 // potential energy changes by (m_w − m_s) |g| (y_s − y_w), which is negative for soil denser
 // than water, so the closure only ever takes energy out. The trade's rule is ours; its effect
 // is counted (Simulation::drained_count, the summary's water_drained) so a run shows how much
-// of its result it owes to it.
+// of its result it owes to it. Opt-in (numerics.interface_drainage): in a dilating slide a grain
+// traded down into a gap thinned out and blew a run up (docs/solver.md, Known weaknesses).
 #include <cmath>
 
 #include "sph/vec.hpp"
