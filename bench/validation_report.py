@@ -54,11 +54,7 @@ def h1_scene(dx):
 
 def kept_date(report, section):
     """The day a section of a committed report ran (a report that kept it names that day)."""
-    if section in report.get("kept", {}):
-        return report["kept"][section]
-    if section.endswith("_seepage") and report.get("seepage_kept_from"):  # reports before --keep
-        return report["seepage_kept_from"]
-    return report["date"]
+    return report.get("kept", {}).get(section, report["date"])
 
 
 def run_date(result_file):
@@ -160,8 +156,8 @@ def fine_runs(solver, work, reuse):
 
 
 def has_drainage(result_file):
-    """Whether the run's physics plan held the drainage of trapped water (the default since
-    2026-12-24)."""
+    """Whether the run's physics plan held the drainage of trapped water (opt-in,
+    numerics.interface_drainage, since 2026-12-24)."""
     with h5py.File(result_file, "r") as f:
         return "drainage of trapped water" in str(f.attrs.get("physics", ""))
 

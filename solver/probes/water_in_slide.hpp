@@ -17,6 +17,7 @@
 
 #include "physics/cubic_spline.hpp"
 #include "physics/lattice_gradient_normalisation.hpp"
+#include "physics/trapped_water_drainage.hpp"
 #include "scene/particle_layout.hpp"
 #include "sph/cell_grid.hpp"
 #include "sph/particle_store.hpp"
@@ -27,12 +28,10 @@ template <int D>
 class WaterInSlide {
  public:
   static constexpr double kSmoothingRatio = 1.21;
-  static constexpr double kSlideShare = 0.9;
-  static constexpr double kFullness = 0.75;
 
   WaterInSlide(double dx, const sph::Vec<D>& grid_lo, const sph::Vec<D>& grid_hi)
       : h_(kSmoothingRatio * dx), kernel_(h_), lo_(grid_lo), hi_(grid_hi),
-        full_(physics::lattice_kernel_sum<D>(kernel_, dx)) {}
+        inside_{physics::lattice_kernel_sum<D>(kernel_, dx), dx} {}
 
   // The count over the water particles inside [lo, hi]. Bins the particles on its own grid (the
   // run's is stale once the store is re-sorted), allocated at the first call.
@@ -56,7 +55,7 @@ class WaterInSlide {
         all += w;
         if (phase[j] == kSoil) slide += w;
       });
-      if (all >= kFullness * full_ && slide > kSlideShare * all) ++inside;
+      if (inside_.trapped(slide, all)) ++inside;
     }
     return inside;
   }
@@ -65,7 +64,7 @@ class WaterInSlide {
   double h_;
   physics::CubicSpline<D> kernel_;
   sph::Vec<D> lo_, hi_;
-  double full_;
+  physics::TrappedWaterDrainage inside_;  // the one test of "more than Δx inside", shared with the drainage
   std::unique_ptr<sph::CellGrid<D>> grid_;
 };
 

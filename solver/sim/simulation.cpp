@@ -96,8 +96,10 @@ Simulation<D>::Simulation(Config<D> config, InitialParticles<D>&& init)
     std::copy(store_.f64(Field::Stress), store_.f64(Field::Stress) + n * K, store_.f64(Field::StressPred));
   }
   store_.allocate_all();
-  lattice_sum_ = config_.kernel == scene::Kernel::WendlandC2 ? physics::lattice_kernel_sum<D>(wendland_, config_.dx)
-                                                             : physics::lattice_kernel_sum<D>(cubic_, config_.dx);
+  if (config_.plan.drainage) {
+    lattice_sum_ = config_.kernel == scene::Kernel::WendlandC2 ? physics::lattice_kernel_sum<D>(wendland_, config_.dx)
+                                                               : physics::lattice_kernel_sum<D>(cubic_, config_.dx);
+  }
   std::int32_t* id = store_.i32(Field::Id);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   for (std::size_t i = 0; i < n; ++i) {

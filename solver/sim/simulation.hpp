@@ -84,7 +84,7 @@ class Simulation {
   std::int64_t outside_ = 0;  // particles outside the grid at the last build
   std::int64_t lost_ = 0;     // water or soil taken out of the run after leaving through the open top
   std::int64_t drained_ = 0;  // trades of trapped water out of the slide
-  double lattice_sum_ = 0.0;  // Σ W around a particle of a full lattice of spacing Δx (the run's kernel)
+  double lattice_sum_ = 0.0;  // Σ W around a particle of a full lattice of spacing Δx (the run's kernel; drainage only)
   std::optional<Diagnostic> initial_problem_;  // a bad initial state, reported by the first step()
 };
 
