@@ -12,14 +12,19 @@
 // cubic spline at h = 1.21Δx, the default kernel) on a full neighbourhood; it then trades places
 // with the soil particle s above it that is nearest to the vertical among those within 1.5Δx,
 //   x_w ↔ x_s   for the s of largest cos θ = (y_s − y_w)/r_ws, which must exceed 1/2 (θ < 60°),
-// every other field (velocity, density, stress) staying with its particle. Upward because the
+// every other field (velocity, density, stress) staying with its particle, and only while the
+// pocket is in compression, p_w > 0: a closing skeleton squeezes its pore water out, so a
+// pocket at positive pressure drains, whereas water at suction sits in a gap a dilating
+// skeleton has opened and is drawing water into (negative excess pore pressure), the opposite
+// flow, which a trade would reverse. Upward because the
 // pocket is lighter than the soil about it: a column of the slide ends at its top, which is in
 // water or air, so repeated trades always lead out. Mass and momentum are unchanged; the
 // potential energy changes by (m_w − m_s) |g| (y_s − y_w), which is negative for soil denser
 // than water, so the closure only ever takes energy out. The trade's rule is ours; its effect
 // is counted (Simulation::drained_count, the summary's water_drained) so a run shows how much
-// of its result it owes to it. Opt-in (numerics.interface_drainage): in a dilating slide a grain
-// traded down into a gap thinned out and blew a run up (docs/solver.md, Known weaknesses).
+// of its result it owes to it. The compression condition came from a dilating slide: before it,
+// a water particle at −12 kPa was traded up through 16 grains and the first of them, traded
+// down into the gap, thinned out until the run blew up (docs/solver.md, Known weaknesses).
 #include <cmath>
 
 #include "sph/vec.hpp"
@@ -40,6 +45,9 @@ struct TrappedWaterDrainage {
   bool trapped(double soil_sum, double all_sum) const {
     return all_sum >= kFullness * full_sum && soil_sum > kSlideShare * all_sum;
   }
+
+  // Only a pocket in compression drains (above); water at suction stays where it is.
+  static bool squeezed(double water_pressure) { return water_pressure > 0.0; }
 
   // How good a trade partner a soil particle at x_s − x_w = d is: cos θ to the vertical, or a
   // negative number where it may not be one. vertical is the axis gravity acts along.

@@ -192,7 +192,10 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   const Vec<D> g = config_.gravity;
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
 
-  outside_ = grid_.build(x, n, threads);
+  // Water or soil over a side wall has left the tank even while the grid's padding still holds
+  // it: parked now, it is taken out of the run (handle_outside) before it can fall down behind
+  // the wall and reach the walls from their back.
+  outside_ = grid_.build(x, n, threads, [&](std::size_t i) { return moves(phase[i]) && over_a_side(x[i]); });
   const std::uint8_t* body = config_.plan.soil ? store_.u8(Field::Body) : nullptr;
   double* porosity = kSeepage ? store_.f64(Field::Porosity) : nullptr;
   double* drag = kSeepage ? store_.f64(Field::DragRate) : nullptr;
@@ -514,12 +517,14 @@ void Simulation<D>::drain_trapped_water() {
   Vec<D>* x = store_.vec(Field::Position);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   const float* share = store_.f32(Field::InterfaceShare);
+  const double* p = store_.f64(Field::Pressure);
   const std::uint8_t* body = store_.u8(Field::Body);
   const physics::TrappedWaterDrainage rule{lattice_sum_, config_.dx};
   auto drain = [&](const auto& kernel) {
     const double support2 = std::pow(std::remove_cvref_t<decltype(kernel)>::support * config_.h, 2);
     for (std::size_t i = 0; i < n; ++i) {
       if (phase[i] != kWater || !(share[i] > physics::TrappedWaterDrainage::kSlideShare)) continue;
+      if (!physics::TrappedWaterDrainage::squeezed(p[i])) continue;
       double soil = 0.0, all = 0.0, best = 0.0;
       std::size_t partner = n;
       grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
@@ -620,9 +625,17 @@ void Simulation<D>::shepard_stress() {
   }
 }
 
-// Water or soil above the domain's top, or beyond a side above that side's walls, left through
-// the open air (a splash over a wall) and is taken out of the run; anywhere else it can only
-// have gone through a wall: a failure.
+// Beyond one of the domain's sides and above that side's walls: over the wall, out of the tank.
+template <int D>
+bool Simulation<D>::over_a_side(const sph::Vec<D>& x) const {
+  const double y = x[sph::kVertical];
+  return (x[0] < config_.domain_lo[0] && y > config_.side_wall_top[0]) ||
+         (x[0] > config_.domain_hi[0] && y > config_.side_wall_top[1]);
+}
+
+// Water or soil above the domain's top, or over a side wall, left through the open air (a
+// splash over a wall) and is taken out of the run; anywhere else it can only have gone through
+// a wall: a failure.
 template <int D>
 std::optional<Diagnostic> Simulation<D>::handle_outside() {
   Vec<D>* x = store_.vec(Field::Position);
@@ -634,10 +647,7 @@ std::optional<Diagnostic> Simulation<D>::handle_outside() {
       return diagnose(i, std::isfinite(v[i].squaredNorm()) ? "NaN in position" : "NaN in velocity", 0.0,
                       "numerical blow-up");
     }
-    const double y = x[i][sph::kVertical];
-    const bool over_a_side = (x[i][0] < config_.domain_lo[0] && y > config_.side_wall_top[0]) ||
-                             (x[i][0] > config_.domain_hi[0] && y > config_.side_wall_top[1]);
-    if (y > config_.domain_hi[sph::kVertical] || over_a_side) {
+    if (x[i][sph::kVertical] > config_.domain_hi[sph::kVertical] || over_a_side(x[i])) {
       phase[i] = static_cast<std::uint8_t>(scene::Phase::Lost);
       v[i] = Vec<D>::Zero();
       ++lost_;

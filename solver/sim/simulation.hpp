@@ -62,6 +62,7 @@ class Simulation {
   std::optional<Diagnostic> check_and_choose_dt();
   Diagnostic diagnose(std::size_t i, std::string quantity, double value, std::string advice) const;
   std::optional<Diagnostic> handle_outside();
+  bool over_a_side(const sph::Vec<D>& x) const;
   void kick_soil_stress(double half, bool opening);
   void shepard_stress();
   void start_partial_density();

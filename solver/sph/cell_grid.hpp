@@ -52,11 +52,17 @@ class CellGrid {
   // Bins the particles; returns how many are outside the grid (they are parked). The cells
   // are found in parallel (the floors are most of the cost); the counting sort is serial.
   std::int64_t build(const Vec<D>* x, std::size_t n, int threads = 1) {
+    return build(x, n, threads, [](std::size_t) { return false; });
+  }
+
+  // The same, parking as well every particle i for which keep_out(i) holds wherever it is.
+  template <typename KeepOut>
+  std::int64_t build(const Vec<D>* x, std::size_t n, int threads, KeepOut&& keep_out) {
     std::int64_t outside = 0;
     const auto parked_cell = static_cast<std::int32_t>(cell_count());
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : outside)
     for (std::size_t i = 0; i < n; ++i) {
-      const std::int64_t c = cell_index(x[i]);
+      const std::int64_t c = keep_out(i) ? -1 : cell_index(x[i]);
       outside += c < 0;
       cell_of_[i] = c < 0 ? parked_cell : static_cast<std::int32_t>(c);
     }

@@ -139,6 +139,9 @@ TEST(TrappedWaterDrainage, TrappedAndPartnerByHand) {
   EXPECT_FALSE(rule.trapped(1.7, 2.0));   // 0.85: at most Δx in (0.68 in a surface grain's place)
   EXPECT_FALSE(rule.trapped(1.4, 1.45));  // 0.97 of a sparse one (0.725 full): a drop among grains
   EXPECT_TRUE(rule.trapped(1.46, 1.5));   // 0.97 of 0.75 full
+  EXPECT_TRUE(TrappedWaterDrainage::squeezed(300.0));     // a pocket in the deposit, squeezed
+  EXPECT_FALSE(TrappedWaterDrainage::squeezed(-12.0e3));  // water a dilating skeleton draws in
+  EXPECT_FALSE(TrappedWaterDrainage::squeezed(0.0));
   EXPECT_DOUBLE_EQ(rule.partner_score<2>(V2(0.0, dx), 1), 1.0);                     // straight above
   EXPECT_NEAR(rule.partner_score<2>(V2(dx, dx), 1), std::sqrt(0.5), 1e-15);         // 45°, √2Δx
   EXPECT_LT(rule.partner_score<2>(V2(dx, 0.5 * dx), 1), 0.0);                       // 63° from the vertical

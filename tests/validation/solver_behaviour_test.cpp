@@ -157,8 +157,7 @@ TEST(Checkpoint, ResumedSeparatedRunEqualsContinuousRunBitForBit) {
 // while a planted pocket drains (five trades, one a step from the first; stopped after three) resumes
 // into the continuous one.
 TEST(Checkpoint, ResumedDrainingRunEqualsContinuousRunBitForBit) {
-  expect_resume_bit_for_bit("tests/scenes/submerged_heap.yaml", {"run.end_time=0.01", "numerics.interface_drainage=true"},
-                            0.0002, "water_in_heap",
+  expect_resume_bit_for_bit("tests/scenes/submerged_heap.yaml", {"run.end_time=0.01"}, 0.0002, "water_in_heap",
                             "checkpoint_drainage",
                             [](SceneRun& r) { plant_water_pocket(r, {1.01, 0.09}, {0.21, 0.09}); });
 }
@@ -269,6 +268,25 @@ TEST(Guard, SplashOverTheTopIsRemovedNotFatal) {
   auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
   const std::size_t i = first_water(*r.sim);
   r.sim->particles().vec(Field::Position)[i][1] = r.config.domain_hi[1] + 0.5;
+  EXPECT_FALSE(r.sim->step());
+  EXPECT_EQ(r.sim->lost_count(), 1);
+  sim::Observer<2> quiet;
+  EXPECT_EQ(sim::run(*r.sim, *r.probes, static_cast<sim::Output<2>*>(nullptr), quiet).status,
+            sim::RunStatus::Completed);
+}
+
+// Water thrown over a side wall is out of the tank as soon as it is beyond the side above the
+// wall's top, while the grid's padding still holds it: left there it would fall down behind the
+// wall and stop the run as an escape through it (the slow slide at ψ = φ under Bui's potential).
+TEST(Guard, SplashOverASideWallIsRemovedBeforeItFallsBehindIt) {
+  auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
+  const std::size_t i = first_water(*r.sim);
+  const double dx = r.config.dx;
+  ASSERT_LE(r.config.side_wall_top[1], r.config.domain_hi[1]);
+  auto& x = r.sim->particles().vec(Field::Position)[i];
+  x[0] = r.config.domain_hi[0] + 0.5 * dx;  // in the grid's padding, just over the right wall
+  x[1] = r.config.side_wall_top[1] + 0.5 * dx;
+  r.sim->particles().vec(Field::Velocity)[i] = sph::Vec<2>(0.5, -2.0);  // falling behind it
   EXPECT_FALSE(r.sim->step());
   EXPECT_EQ(r.sim->lost_count(), 1);
   sim::Observer<2> quiet;
