@@ -157,7 +157,7 @@ def fine_runs(solver, work, reuse):
 
 def has_drainage(result_file):
     """Whether the run's physics plan held the drainage of trapped water (numerics.interface_drainage,
-    since 2026-12-24; on with the separation by default since its compression condition)."""
+    opt-in since 2026-12-24)."""
     with h5py.File(result_file, "r") as f:
         return "drainage of trapped water" in str(f.attrs.get("physics", ""))
 

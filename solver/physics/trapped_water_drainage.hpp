@@ -24,7 +24,9 @@
 // is counted (Simulation::drained_count, the summary's water_drained) so a run shows how much
 // of its result it owes to it. The compression condition came from a dilating slide: before it,
 // a water particle at −12 kPa was traded up through 16 grains and the first of them, traded
-// down into the gap, thinned out until the run blew up (docs/solver.md, Known weaknesses).
+// down into the gap, thinned out until the run blew up. Opt-in (numerics.interface_drainage):
+// even so, the slow slide at Δx = 1 cm blew up at 1.76 s with it on (docs/solver.md, Known
+// weaknesses).
 #include <cmath>
 
 #include "sph/vec.hpp"

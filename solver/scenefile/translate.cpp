@@ -257,9 +257,6 @@ scene::Scene to_scene(const v1::Scenario& s) {
   out.numerics = numerics(s.numerics());
   if (!s.numerics().has_xsph_epsilon()) out.numerics.xsph_epsilon = default_xsph_epsilon(out);
   if (!s.numerics().has_interface_separation()) out.numerics.interface_separation = default_interface_separation(out);
-  // Drainage is the separation's last resort (trapped_water_drainage.hpp): on wherever it is.
-  if (!s.numerics().has_interface_drainage()) out.numerics.interface_drainage =
-        out.numerics.interface_separation > 0.0 && out.numerics.coupling == scene::Coupling::Interface;
   if (s.numerics().stress_regularisation() == v1::STRESS_REGULARISATION_UNSPECIFIED) {
     out.numerics.stress_regularisation = default_stress_regularisation(out);
   }

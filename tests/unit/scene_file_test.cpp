@@ -161,20 +161,15 @@ TEST(SceneFile, InterfaceSeparationDefaultsToTheInterfaceWithSoilOnly) {
   EXPECT_DOUBLE_EQ(epsilon("column_collapse_bui2008.yaml", {}), 0.0);
 }
 
-// The drainage of trapped water goes with the separation, whose shares it reads.
-TEST(SceneFile, InterfaceDrainageDefaultsToWhereTheSeparationIs) {
+// The drainage of trapped water is opt-in (docs/solver.md says why).
+TEST(SceneFile, InterfaceDrainageIsOffUnlessAsked) {
   auto drainage = [](const std::string& file, const std::vector<std::string>& overrides) {
     return bundled_numerics(file, overrides).interface_drainage;
   };
-  EXPECT_TRUE(drainage("slow_slide_submerged.yaml", {}));
-  EXPECT_TRUE(drainage("fast_slide_subaerial.yaml", {}));
+  EXPECT_FALSE(drainage("slow_slide_submerged.yaml", {}));
+  EXPECT_FALSE(drainage("fast_slide_subaerial.yaml", {}));
+  EXPECT_TRUE(drainage("fast_slide_subaerial.yaml", {"numerics.interface_drainage=true"}));
   EXPECT_FALSE(drainage("fast_slide_subaerial.yaml", {"numerics.interface_drainage=false"}));
-  EXPECT_FALSE(drainage("fast_slide_subaerial.yaml", {"numerics.interface_separation=0"}));
-  EXPECT_TRUE(drainage("fast_slide_subaerial.yaml", {"numerics.interface_separation=0.3"}));
-  EXPECT_FALSE(drainage("fast_slide_subaerial.yaml", {"numerics.coupling=COUPLING_SEEPAGE"}));
-  EXPECT_FALSE(drainage("fast_slide_subaerial.yaml",
-                        {"numerics.coupling=COUPLING_SEEPAGE", "numerics.interface_separation=0.5"}));
-  EXPECT_FALSE(drainage("dam_break_buchner.yaml", {}));
 }
 
 TEST(SceneFile, OverrideOfOneofMemberReplacesItsSibling) {

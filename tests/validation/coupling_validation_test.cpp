@@ -61,8 +61,8 @@ TEST(V9FastSlide, CoarseSlideMakesAHellerHagerWaveAndStopsInTheWater) {
   std::printf("soil kinetic energy: peak %.1f J/m, at t = %.2f s %.2f J/m\n", peak, energy.t.back(), last);
   EXPECT_LT(last, 0.05 * peak);
 
-  // The target is none: the separation keeps the water out and the drainage (both defaults)
-  // takes out what the plunge wraps in (0 of 4605 on 2026-12-23 and 2026-12-24).
+  // The target is none: the separation (the default) keeps the water out (0 of 4605 on
+  // 2026-12-23 and 2026-12-24).
   const int inside = water_deeper_than_dx_in_soil(r);
   std::printf("water particles more than dx inside the slide: %d of %zu; %lld trades drained\n", inside,
               r.sim->fluid_count(), static_cast<long long>(r.sim->drained_count()));
@@ -98,8 +98,7 @@ TEST(InterfaceSeparation, StableHeapStaysPutWithoutItToo) { expect_heap_at_rest(
 // ... and it keeps the water out of the slow slide (V8, Δx = 3 cm to 2 s), where the plain
 // interface coupling lets the phases interleave (15 water particles inside at the end, 117 at
 // 1 cm; docs/solver.md), without loading the slide: the front and the trough above it move as
-// in the plain run while nothing has mixed yet. With the drainage (on with the separation)
-// none is inside at any sample (1 at most with the separation alone).
+// in the plain run while nothing has mixed yet.
 TEST(InterfaceSeparation, KeepsTheWaterOutOfTheSlowSlideWithoutHoldingItBack) {
   const std::vector<std::string> separated = {"resolution.dx=0.03", "run.output_interval=0"};
   std::vector<std::string> without = separated;
@@ -111,7 +110,7 @@ TEST(InterfaceSeparation, KeepsTheWaterOutOfTheSlowSlideWithoutHoldingItBack) {
   const auto& inside = r.series("water_in_slide");
   std::printf("water inside the slide: at most %.0f, at the end %.0f (without the separation %.0f)\n", max_of(inside),
               inside.values.back(), plain.series("water_in_slide").values.back());
-  EXPECT_EQ(max_of(inside), 0.0);
+  EXPECT_LE(max_of(inside), 1.0);
   EXPECT_EQ(water_deeper_than_dx_in_soil(r), static_cast<int>(inside.values.back()));
   auto at = [](const probes::Series& s, double t) {
     std::size_t k = 0;
@@ -129,9 +128,9 @@ TEST(InterfaceSeparation, KeepsTheWaterOutOfTheSlowSlideWithoutHoldingItBack) {
 // A water particle that the slide has closed round drains out of it (trapped_water_drainage.hpp).
 // Planted here: in the heap at rest, a grain five rows under its top (at x = 1.01 m, y = 0.09 m,
 // the top at 0.19 m) trades places with a water particle at the same height beside the heap,
-// so the water particle sits in a one-site hole with soil all round. The drainage (on by
-// default with the separation) trades it upward one site a step until it is out; without it
-// nothing moves it, and it is still inside at the end.
+// so the water particle sits in a one-site hole with soil all round. The drainage (asked for;
+// it is off by default) trades it upward one site a step until it is out; without it nothing
+// moves it, and it is still inside at the end.
 struct Pocket {
   int inside;            // water more than Δx inside the heap at the end
   std::int64_t drained;  // trades
@@ -155,8 +154,8 @@ Pocket plant_a_pocket_and_run(const std::vector<std::string>& overrides) {
 }
 
 TEST(InterfaceDrainage, WaterTheSlideHasClosedRoundDrainsOutOfIt) {
-  const Pocket drained = plant_a_pocket_and_run({});
-  const Pocket kept = plant_a_pocket_and_run({"numerics.interface_drainage=false"});
+  const Pocket drained = plant_a_pocket_and_run({"numerics.interface_drainage=true"});
+  const Pocket kept = plant_a_pocket_and_run({});
   std::printf("with drainage: %d inside, %lld trades, the pocket %.3f m above the top; without: %d inside, %.3f m\n",
               drained.inside, static_cast<long long>(drained.drained), drained.height_above_top, kept.inside,
               kept.height_above_top);

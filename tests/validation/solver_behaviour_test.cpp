@@ -157,7 +157,8 @@ TEST(Checkpoint, ResumedSeparatedRunEqualsContinuousRunBitForBit) {
 // while a planted pocket drains (five trades, one a step from the first; stopped after three) resumes
 // into the continuous one.
 TEST(Checkpoint, ResumedDrainingRunEqualsContinuousRunBitForBit) {
-  expect_resume_bit_for_bit("tests/scenes/submerged_heap.yaml", {"run.end_time=0.01"}, 0.0002, "water_in_heap",
+  expect_resume_bit_for_bit("tests/scenes/submerged_heap.yaml", {"run.end_time=0.01", "numerics.interface_drainage=true"},
+                            0.0002, "water_in_heap",
                             "checkpoint_drainage",
                             [](SceneRun& r) { plant_water_pocket(r, {1.01, 0.09}, {0.21, 0.09}); });
 }
