@@ -252,7 +252,8 @@ def markdown(report):
              "v10_seepage": "the seepage coupling's V10 rows", "hard_cases": "the hard cases' rows"}
     for section, day in report.get("kept", {}).items():
         lines += [f"{names[section][0].upper() + names[section][1:]} are those of the report of {day} (`--keep "
-                  f"{section}`: the change this regeneration followed left them alone).", ""]
+                  f"{section}`: not rerun for this regeneration; docs/solver.md says what the changes since "
+                  f"then do to them).", ""]
     lines += [
         "## The paper's cases: snapshots and gauges", "",
         "V8, the slow submerged sand slide (`scenes/slow_slide_submerged.yaml`, ψ = 0):", "",
