@@ -32,6 +32,7 @@ namespace {
 constexpr std::uint8_t kWater = static_cast<std::uint8_t>(scene::Phase::Water);
 constexpr std::uint8_t kWall = static_cast<std::uint8_t>(scene::Phase::Wall);
 constexpr std::uint8_t kSoil = static_cast<std::uint8_t>(scene::Phase::Soil);
+constexpr std::uint8_t kLost = static_cast<std::uint8_t>(scene::Phase::Lost);
 // Water and soil are the phases the integrator moves (Phase::Water = 0, Soil = 1).
 constexpr bool moves(std::uint8_t phase) { return phase <= kSoil; }
 
@@ -194,8 +195,11 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
 
   // Water or soil over a side wall has left the tank even while the grid's padding still holds
   // it: parked now, it is taken out of the run (handle_outside) before it can fall down behind
-  // the wall and reach the walls from their back.
-  outside_ = grid_.build(x, n, threads, [&](std::size_t i) { return moves(phase[i]) && over_a_side(x[i]); });
+  // the wall and reach the walls from their back. A lost particle stays parked wherever it was
+  // lost, so that no pair loop takes it for water.
+  outside_ = grid_.build(x, n, threads, [&](std::size_t i) {
+    return phase[i] == kLost || (moves(phase[i]) && over_a_side(x[i]));
+  });
   const std::uint8_t* body = config_.plan.soil ? store_.u8(Field::Body) : nullptr;
   double* porosity = kSeepage ? store_.f64(Field::Porosity) : nullptr;
   double* drag = kSeepage ? store_.f64(Field::DragRate) : nullptr;

@@ -45,6 +45,8 @@ class Simulation {
   double dt() const { return dt_; }
   std::int64_t step_count() const { return step_; }
   std::int64_t lost_count() const { return lost_; }
+  // Whether particle i was binned at the last evaluation (lost and escaped particles are not).
+  bool in_grid(std::size_t i) const { return !grid_.parked(i); }
   // Trades of trapped water out of the slide so far (trapped_water_drainage.hpp).
   std::int64_t drained_count() const { return drained_; }
 
@@ -83,7 +85,7 @@ class Simulation {
   physics::RigidContact<D> rigid_contact_;  // the walls a freely sliding body touched at the last evaluation
   std::int64_t step_ = 0;
   std::int64_t outside_ = 0;  // particles outside the grid at the last build
-  std::int64_t lost_ = 0;     // water or soil taken out of the run after leaving through the open top
+  std::int64_t lost_ = 0;     // water or soil taken out of the run after leaving through the open air
   std::int64_t drained_ = 0;  // trades of trapped water out of the slide
   double lattice_sum_ = 0.0;  // Σ W around a particle of a full lattice of spacing Δx (the run's kernel; drainage only)
   std::optional<Diagnostic> initial_problem_;  // a bad initial state, reported by the first step()

@@ -3,6 +3,7 @@
 // the files are laid out as documented, and the 3D build runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <functional>
 #include <filesystem>
@@ -288,8 +289,15 @@ TEST(Guard, SplashOverASideWallIsRemovedBeforeItFallsBehindIt) {
   x[0] = r.config.domain_hi[0] + 0.5 * dx;  // in the grid's padding, just over the right wall
   x[1] = r.config.side_wall_top[1] + 0.5 * dx;
   r.sim->particles().vec(Field::Velocity)[i] = sph::Vec<2>(0.5, -2.0);  // falling behind it
+  const int id = r.sim->particles().i32(Field::Id)[i];
   EXPECT_FALSE(r.sim->step());
   EXPECT_EQ(r.sim->lost_count(), 1);
+  // Lost inside the padding, it stays out of the grid: no pair loop may take it for water.
+  EXPECT_FALSE(r.sim->step());
+  const int* ids = r.sim->particles().i32(Field::Id);
+  const std::size_t k = static_cast<std::size_t>(std::find(ids, ids + r.sim->size(), id) - ids);
+  ASSERT_LT(k, r.sim->size());
+  EXPECT_FALSE(r.sim->in_grid(k));
   sim::Observer<2> quiet;
   EXPECT_EQ(sim::run(*r.sim, *r.probes, static_cast<sim::Output<2>*>(nullptr), quiet).status,
             sim::RunStatus::Completed);
