@@ -24,9 +24,11 @@
 // is counted (Simulation::drained_count, the summary's water_drained) so a run shows how much
 // of its result it owes to it. The compression condition came from a dilating slide: before it,
 // a water particle at −12 kPa was traded up through 16 grains and the first of them, traded
-// down into the gap, thinned out until the run blew up. Opt-in (numerics.interface_drainage):
-// even so, the slow slide at Δx = 1 cm blew up at 1.76 s with it on (docs/solver.md, Known
-// weaknesses).
+// down into the gap, thinned out until the run blew up. Even so, the slow slide at Δx = 1 cm
+// blew up at 1.76 s with it on, again from a traded grain thinned to 0.01 ρₛ₀ in a loosened
+// deposit; the soil density floor (soil_density_floor.hpp) stops that, and the run now ends
+// with no water inside. Opt-in (numerics.interface_drainage) until the validation report is
+// rerun with it (docs/solver.md, Known weaknesses).
 #include <cmath>
 
 #include "sph/vec.hpp"

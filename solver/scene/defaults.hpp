@@ -29,6 +29,7 @@ inline constexpr double soil_artificial_viscosity = 0.1;
 inline constexpr double xsph_epsilon_interface = 0.5;  // XSPH ε where water meets soil (interface coupling)
 inline constexpr double interface_separation = 1.0;    // gated unlike-pair separation ε, same place
 inline constexpr double stress_diffusion_zeta = 0.1;
+inline constexpr double soil_density_floor = 0.25;  // κ of soil_density_floor.hpp, a fraction of ρₛ₀
 inline constexpr double artificial_stress_epsilon = 0.3;
 inline constexpr double artificial_stress_exponent = 4.0;
 inline constexpr int sort_interval = 10;

@@ -187,6 +187,7 @@ struct Numerics {
   double xsph_epsilon = 0.0;
   double interface_separation = 0.0;
   bool interface_drainage = false;
+  double soil_density_floor = 0.0;  // κ, a fraction of ρₛ₀; 0 = off
   Coupling coupling = Coupling::Interface;
   int wall_layers = 0;  // 0 = enough for the kernel support
   int sort_interval = 0;

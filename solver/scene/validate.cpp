@@ -303,6 +303,7 @@ void check_numerics(Checker& c, const Scene& s) {
     c.warning("numerics.interface_drainage",
               "has no effect without numerics.interface_separation > 0 under INTERFACE coupling");
   }
+  c.range("numerics.soil_density_floor", n.soil_density_floor, 0.0, Bound::Closed, 1.0, Bound::Open, "");
   if (n.wall_layers < 0 || n.wall_layers > 10) {
     c.error("numerics.wall_layers", "must be in [0, 10] (got " + std::to_string(n.wall_layers) + ")");
   } else if (n.wall_layers > 0 && std::isfinite(n.smoothing_ratio)) {

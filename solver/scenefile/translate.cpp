@@ -182,6 +182,7 @@ scene::Numerics numerics(const v1::Numerics& n) {
   if (n.has_xsph_epsilon()) out.xsph_epsilon = n.xsph_epsilon();
   if (n.has_interface_separation()) out.interface_separation = n.interface_separation();
   if (n.has_interface_drainage()) out.interface_drainage = n.interface_drainage();
+  out.soil_density_floor = n.has_soil_density_floor() ? n.soil_density_floor() : d::soil_density_floor;
   switch (n.coupling()) {
     case v1::COUPLING_SEEPAGE: out.coupling = scene::Coupling::Seepage; break;
     case v1::COUPLING_HYBRID: out.coupling = scene::Coupling::Hybrid; break;

@@ -12,6 +12,7 @@
 #include "physics/drucker_prager.hpp"
 #include "physics/prescribed_motion.hpp"
 #include "physics/seepage_coupling.hpp"
+#include "physics/soil_density_floor.hpp"
 #include "scene/scene.hpp"
 #include "sph/vec.hpp"
 
@@ -48,6 +49,7 @@ struct SoilMaterial {
   double mass = 0.0;  // ρ0 Δx^D
   double k0 = 0.0;    // 1 − sinφ, for the geostatic stress and the diffusion's correction
   double c_p = 0.0;   // P-wave speed, m/s
+  physics::SoilDensityFloor density_floor;  // Drucker–Prager only; off for Bingham and rigid slides
 };
 
 // How soil meets one wall (wall index = the wall particles' Body).
@@ -73,6 +75,7 @@ struct PhysicsPlan {
   bool soil = false;
   bool soil_stress_diffusion = false;
   bool soil_consistent_diffusion = false;  // ... corrected by renormalised stress gradients
+  bool soil_density_floor = false;     // a Drucker–Prager slide's ρ is floored (soil_density_floor.hpp)
   bool soil_artificial_stress = false;  // Monaghan–Gray, for cohesive soil
   bool soil_shepard = false;            // Shepard stress filter every shepard_interval steps
   bool bingham = false;                 // a slide is a regularised Bingham fluid

@@ -36,6 +36,7 @@ std::vector<std::string> PhysicsPlan::describe() const {
   }
   if (soil_shepard) terms.emplace_back("soil: Shepard re-interpolation of the stress every N steps");
   if (soil_artificial_stress) terms.emplace_back("soil: Monaghan-Gray artificial stress");
+  if (soil_density_floor) terms.emplace_back("soil: density floored at a fraction of the slide's density (numerical guard)");
   if (bingham) terms.emplace_back("slide: regularised Bingham fluid (Papanastasiou), Tait pressure, total stress");
   if (rigid && !rigid_free) terms.emplace_back("slide: rigid body in prescribed motion (keyframes), a moving boundary for the water");
   if (rigid_free) {
@@ -111,6 +112,7 @@ SoilModel soil_model(const scene::Scene& s, double dx) {
       mat.mass = dp->density * dx * dx;
       mat.k0 = 1.0 - std::sin(dp->friction);
       mat.c_p = mat.model.elastic.p_wave_speed(dp->density);
+      mat.density_floor = physics::SoilDensityFloor::of(s.numerics.soil_density_floor, dp->density);
       m.c_max = std::max(m.c_max, mat.c_p);
       mat.seepage = {dp->porosity, dp->density, dp->permeability, dp->grain_diameter};
     } else if (const auto* b = std::get_if<scene::Bingham>(&slide.material)) {
@@ -265,6 +267,8 @@ Setup2 setup_2d(const scene::Scene& s, int threads, bool settle, const SettlingW
     c.plan.soil_consistent_diffusion =
         c.plan.soil_stress_diffusion && s.numerics.stress_regularisation == scene::StressRegularisation::ConsistentDiffusion;
     c.plan.soil_artificial_stress = wants_artificial_stress(s);
+    c.plan.soil_density_floor = std::any_of(c.soil.materials.begin(), c.soil.materials.end(),
+                                            [](const SoilMaterial& m) { return m.density_floor.floor > 0.0; });
     c.plan.soil_shepard = s.numerics.stress_regularisation == scene::StressRegularisation::Shepard;
     c.shepard_interval = s.numerics.shepard_interval;
     c.plan.bingham = std::any_of(c.soil.materials.begin(), c.soil.materials.end(),

@@ -462,7 +462,9 @@ std::optional<Diagnostic> Simulation<D>::step() {
   const sph::VecF<D>* a = store_.vecf(Field::Acceleration);
   const float* drho = store_.f32(Field::DensityRate);
   const std::uint8_t* phase = store_.u8(Field::Phase);
-  const std::uint8_t* body = config_.plan.rigid ? store_.u8(Field::Body) : nullptr;
+  const std::uint8_t* body = config_.plan.rigid || config_.plan.soil_density_floor ? store_.u8(Field::Body) : nullptr;
+  const bool floored = config_.plan.soil_density_floor;
+  const auto& materials = config_.soil.materials;
   // Only the water's evaluation writes an XSPH velocity; soil's stays zero.
   const sph::VecF<D>* xsph_v = config_.plan.xsph ? store_.vecf(Field::XsphVelocity) : nullptr;
   const double dt = dt_;
@@ -479,6 +481,11 @@ std::optional<Diagnostic> Simulation<D>::step() {
     if (xsph_v) x[i] += dt * xsph_v[i].template cast<double>();
     vp[i] = v[i] + half * ai;
     rp[i] = rho[i] + half * drho[i];
+    if (floored && phase[i] == kSoil) {
+      const physics::SoilDensityFloor& floor = materials[body[i]].density_floor;
+      rho[i] = floor.apply(rho[i]);
+      rp[i] = floor.apply(rp[i]);
+    }
   }
   if (config_.plan.soil) kick_soil_stress(half, true);
 
@@ -493,6 +500,7 @@ std::optional<Diagnostic> Simulation<D>::step() {
     if (!moves(phase[i])) continue;
     v[i] += half * a[i].template cast<double>();
     rho[i] += half * drho[i];
+    if (floored && phase[i] == kSoil) rho[i] = materials[body[i]].density_floor.apply(rho[i]);
     // A rigid body moves as one: damping some of its particles would tear it.
     if (phase[i] == kSoil && config_.plan.rigid && config_.soil.materials[body[i]].rigid) continue;
     for (const auto& zone : config_.damping) v[i] *= zone.factor(x[i][0], dt);

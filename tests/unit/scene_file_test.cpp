@@ -172,6 +172,16 @@ TEST(SceneFile, InterfaceDrainageIsOffUnlessAsked) {
   EXPECT_FALSE(drainage("fast_slide_subaerial.yaml", {"numerics.interface_drainage=false"}));
 }
 
+// The soil density floor is on at 0.25 ρₛ₀ unless a scene sets it (0 turns it off).
+TEST(SceneFile, SoilDensityFloorDefaultsToAQuarter) {
+  auto floor = [](const std::vector<std::string>& overrides) {
+    return bundled_numerics("slow_slide_submerged.yaml", overrides).soil_density_floor;
+  };
+  EXPECT_DOUBLE_EQ(floor({}), 0.25);
+  EXPECT_DOUBLE_EQ(floor({"numerics.soil_density_floor=0"}), 0.0);
+  EXPECT_DOUBLE_EQ(floor({"numerics.soil_density_floor=0.5"}), 0.5);
+}
+
 TEST(SceneFile, OverrideOfOneofMemberReplacesItsSibling) {
   const auto r = parse_scene_yaml("resolution: {dx: 0.01}\n", {"resolution.particles_across_slide=20"});
   ASSERT_TRUE(r.ok()) << format_issue(r.issues.front());

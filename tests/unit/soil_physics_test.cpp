@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "physics/artificial_stress.hpp"
+#include "physics/continuity.hpp"
 #include "physics/cubic_spline.hpp"
 #include "physics/drucker_prager.hpp"
 #include "physics/jaumann_rate.hpp"
@@ -13,6 +14,7 @@
 #include "physics/soil_wall_contact.hpp"
 #include "physics/renormalised_gradient.hpp"
 #include "physics/shepard_stress.hpp"
+#include "physics/soil_density_floor.hpp"
 #include "physics/stress_diffusion.hpp"
 #include "physics/stress_tensor.hpp"
 
@@ -343,6 +345,23 @@ TEST(ShepardStress, WeightedMeanOfAHandPairKeepsAUniformField) {
   ShepardStressSums<2> none;
   none.result(si, out);
   for (int c = 0; c < 4; ++c) EXPECT_EQ(out[c], si[c]);
+}
+
+// The floor on a hand-computed pair: two soil particles Δx = 1 cm apart, i moving away from j
+// at 1 m/s. Continuity gives dρᵢ/dt = mⱼ vᵢⱼ·∇ᵢWᵢⱼ < 0; over the dt that thins by 30 kg/m³ it
+// takes a grain at 500 kg/m³ below the floor 0.25 · 1950 = 487.5, which holds it there, and
+// leaves a grain at 1500 at 1470.
+TEST(SoilDensityFloor, HoldsAGrainThinnedBelowAQuarterOfItsDensity) {
+  const CubicSpline<2> w(1.21e-2);
+  const V2 xij(1e-2, 0.0), vij(1.0, 0.0);
+  const double rate = continuity_rate<2>(1950.0e-4, vij, V2(w.grad_factor(1e-2) * xij));
+  ASSERT_LT(rate, 0.0);
+  const double dt = 30.0 / -rate;
+  const SoilDensityFloor floor = SoilDensityFloor::of(0.25, 1950.0);
+  EXPECT_DOUBLE_EQ(floor.floor, 487.5);
+  EXPECT_DOUBLE_EQ(floor.apply(500.0 + dt * rate), 487.5);
+  EXPECT_NEAR(floor.apply(1500.0 + dt * rate), 1470.0, 1e-9);
+  EXPECT_DOUBLE_EQ(SoilDensityFloor::of(0.0, 1950.0).apply(10.0), 10.0) << "off at 0";
 }
 
 }  // namespace

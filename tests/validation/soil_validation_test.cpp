@@ -242,6 +242,30 @@ TEST(V4ColumnCollapse, CollapsesToRestKeepingThePlateau) {
   std::printf("V4 coarse: run-out %.3f m, E/E0 %.4f (SPHinXsys %.4f)\n", final_runout, released, kSphinxsysFraction);
 }
 
+// The density floor (soil_density_floor.hpp) holds the thinning tail of a collapsing column:
+// its lead particles thin to 0.53–0.6 ρₛ₀ by 0.15 s (docs/solver.md), so a floor at 0.7 must
+// catch them, and with the floor off they must fall below it (else the test could not fail).
+TEST(SoilDensityFloorInARun, HoldsTheCollapsingColumnsThinningTail) {
+  auto lowest_ratio = [](const std::string& floor) {
+    const auto r = run_scene("scenes/column_collapse_bui2008.yaml",
+                             {"resolution.dx=0.005", "run.end_time=0.15", "run.output_interval=0",
+                              "numerics.soil_density_floor=" + floor}, 2);
+    EXPECT_EQ(r.outcome.status, sim::RunStatus::Completed);
+    const auto& st = r.sim->particles();
+    const double* rho = st.f64(Field::Density);
+    const auto* phase = st.u8(Field::Phase);
+    double lowest = 1e9;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      if (phase[i] == kSoil) lowest = std::min(lowest, rho[i] / 2040.0);
+    }
+    return lowest;
+  };
+  const double off = lowest_ratio("0"), on = lowest_ratio("0.7");
+  std::printf("lowest soil density: %.3f rho0 without the floor, %.3f with it at 0.7\n", off, on);
+  EXPECT_LT(off, 0.7);
+  EXPECT_GE(on, 0.7 - 1e-12);
+}
+
 // The lowest soil particle beyond x (the cantilever's tip).
 double lowest_soil_beyond(const SceneRun& r, double x_min) {
   const auto& st = r.sim->particles();
