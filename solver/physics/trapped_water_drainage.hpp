@@ -27,8 +27,8 @@
 // down into the gap, thinned out until the run blew up. Even so, the slow slide at Δx = 1 cm
 // blew up at 1.76 s with it on, again from a traded grain thinned to 0.01 ρₛ₀ in a loosened
 // deposit; the soil density floor (soil_density_floor.hpp) stops that, and the run now ends
-// with no water inside. Opt-in (numerics.interface_drainage) until the validation report is
-// rerun with it (docs/solver.md, Known weaknesses).
+// with no water inside. On by default wherever the separation is (numerics.interface_drainage;
+// the validation report runs with it since 2026-12-24).
 #include <cmath>
 
 #include "sph/vec.hpp"

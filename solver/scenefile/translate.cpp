@@ -215,6 +215,14 @@ double default_interface_separation(const scene::Scene& s) {
   return water_meets_soil_at_an_interface(s) ? d::interface_separation : 0.0;
 }
 
+// The drainage of trapped water by default wherever the separation is on: the separation's
+// pushes cancel round a water particle the soil has closed round on every side, and the fine
+// runs (Δx = 1 cm) left 1 (slow slide) and 2 (H1) such particles inside without it, none with
+// it (docs/solver.md). It reads the separation's shares, so it follows the separation.
+bool default_interface_drainage(const scene::Scene& s) {
+  return s.numerics.interface_separation > 0.0 && s.numerics.coupling == scene::Coupling::Interface;
+}
+
 // The consistent stress diffusion by default where a slide is cohesive: the plain form relaxes
 // the bending stress of a cohesive body at its free surfaces and the body creeps (a 5 cm
 // cantilever of c = 5 kPa soil sags steadily and, without artificial stress, breaks off;
@@ -258,6 +266,7 @@ scene::Scene to_scene(const v1::Scenario& s) {
   out.numerics = numerics(s.numerics());
   if (!s.numerics().has_xsph_epsilon()) out.numerics.xsph_epsilon = default_xsph_epsilon(out);
   if (!s.numerics().has_interface_separation()) out.numerics.interface_separation = default_interface_separation(out);
+  if (!s.numerics().has_interface_drainage()) out.numerics.interface_drainage = default_interface_drainage(out);
   if (s.numerics().stress_regularisation() == v1::STRESS_REGULARISATION_UNSPECIFIED) {
     out.numerics.stress_regularisation = default_stress_regularisation(out);
   }

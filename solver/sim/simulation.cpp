@@ -477,15 +477,13 @@ std::optional<Diagnostic> Simulation<D>::step() {
     const Vec<D> ai = a[i].template cast<double>();
     v[i] += half * ai;
     rho[i] += half * drho[i];
+    const physics::SoilDensityFloor* floor = floored && phase[i] == kSoil ? &materials[body[i]].density_floor : nullptr;
+    if (floor) rho[i] = floor->apply(rho[i]);
     x[i] += dt * v[i];
     if (xsph_v) x[i] += dt * xsph_v[i].template cast<double>();
     vp[i] = v[i] + half * ai;
     rp[i] = rho[i] + half * drho[i];
-    if (floored && phase[i] == kSoil) {
-      const physics::SoilDensityFloor& floor = materials[body[i]].density_floor;
-      rho[i] = floor.apply(rho[i]);
-      rp[i] = floor.apply(rp[i]);
-    }
+    if (floor) rp[i] = floor->apply(rp[i]);
   }
   if (config_.plan.soil) kick_soil_stress(half, true);
 
@@ -502,7 +500,7 @@ std::optional<Diagnostic> Simulation<D>::step() {
     rho[i] += half * drho[i];
     if (floored && phase[i] == kSoil) rho[i] = materials[body[i]].density_floor.apply(rho[i]);
     // A rigid body moves as one: damping some of its particles would tear it.
-    if (phase[i] == kSoil && config_.plan.rigid && config_.soil.materials[body[i]].rigid) continue;
+    if (phase[i] == kSoil && config_.plan.rigid && materials[body[i]].rigid) continue;
     for (const auto& zone : config_.damping) v[i] *= zone.factor(x[i][0], dt);
   }
   if (config_.plan.soil) kick_soil_stress(half, false);

@@ -161,15 +161,19 @@ TEST(SceneFile, InterfaceSeparationDefaultsToTheInterfaceWithSoilOnly) {
   EXPECT_DOUBLE_EQ(epsilon("column_collapse_bui2008.yaml", {}), 0.0);
 }
 
-// The drainage of trapped water is opt-in (docs/solver.md says why).
-TEST(SceneFile, InterfaceDrainageIsOffUnlessAsked) {
+// The drainage of trapped water follows the separation: on wherever it is, off elsewhere, and
+// a scene may turn it off.
+TEST(SceneFile, InterfaceDrainageFollowsTheSeparation) {
   auto drainage = [](const std::string& file, const std::vector<std::string>& overrides) {
     return bundled_numerics(file, overrides).interface_drainage;
   };
-  EXPECT_FALSE(drainage("slow_slide_submerged.yaml", {}));
-  EXPECT_FALSE(drainage("fast_slide_subaerial.yaml", {}));
-  EXPECT_TRUE(drainage("fast_slide_subaerial.yaml", {"numerics.interface_drainage=true"}));
+  EXPECT_TRUE(drainage("slow_slide_submerged.yaml", {}));
+  EXPECT_TRUE(drainage("fast_slide_subaerial.yaml", {}));
   EXPECT_FALSE(drainage("fast_slide_subaerial.yaml", {"numerics.interface_drainage=false"}));
+  EXPECT_FALSE(drainage("fast_slide_subaerial.yaml", {"numerics.interface_separation=0"}));
+  EXPECT_FALSE(drainage("fast_slide_subaerial.yaml", {"numerics.coupling=COUPLING_SEEPAGE"}));
+  EXPECT_FALSE(drainage("dam_break_buchner.yaml", {}));
+  EXPECT_FALSE(drainage("column_collapse_bui2008.yaml", {}));
 }
 
 // The soil density floor is on at 0.25 ρₛ₀ unless a scene sets it (0 turns it off).

@@ -128,9 +128,9 @@ TEST(InterfaceSeparation, KeepsTheWaterOutOfTheSlowSlideWithoutHoldingItBack) {
 // A water particle that the slide has closed round drains out of it (trapped_water_drainage.hpp).
 // Planted here: in the heap at rest, a grain five rows under its top (at x = 1.01 m, y = 0.09 m,
 // the top at 0.19 m) trades places with a water particle at the same height beside the heap,
-// so the water particle sits in a one-site hole with soil all round. The drainage (asked for;
-// it is off by default) trades it upward one site a step until it is out; without it nothing
-// moves it, and it is still inside at the end.
+// so the water particle sits in a one-site hole with soil all round. The drainage (on by
+// default here) trades it upward one site a step until it is out; turned off, nothing moves it,
+// and it is still inside at the end.
 struct Pocket {
   int inside;            // water more than Δx inside the heap at the end
   std::int64_t drained;  // trades
@@ -154,8 +154,8 @@ Pocket plant_a_pocket_and_run(const std::vector<std::string>& overrides) {
 }
 
 TEST(InterfaceDrainage, WaterTheSlideHasClosedRoundDrainsOutOfIt) {
-  const Pocket drained = plant_a_pocket_and_run({"numerics.interface_drainage=true"});
-  const Pocket kept = plant_a_pocket_and_run({});
+  const Pocket drained = plant_a_pocket_and_run({});
+  const Pocket kept = plant_a_pocket_and_run({"numerics.interface_drainage=false"});
   std::printf("with drainage: %d inside, %lld trades, the pocket %.3f m above the top; without: %d inside, %.3f m\n",
               drained.inside, static_cast<long long>(drained.drained), drained.height_above_top, kept.inside,
               kept.height_above_top);
