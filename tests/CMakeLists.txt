@@ -95,6 +95,11 @@ add_test(NAME cli.validate_json_override
          COMMAND ${CMAKE_COMMAND} -DSOLVE=$<TARGET_FILE:landslide-solve>
                  -DSCENE=${PROJECT_SOURCE_DIR}/scenes/dam_break_martin_moyce.yaml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_override.cmake)
+add_test(NAME cli.resume_run_on
+         COMMAND ${CMAKE_COMMAND} -DSOLVE=$<TARGET_FILE:landslide-solve>
+                 -DSCENE=${PROJECT_SOURCE_DIR}/scenes/dam_break_martin_moyce.yaml
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli_resume_run_on
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_run_on.cmake)
 
 if(LANDSLIDE_BUILD_SERVER)
   add_subdirectory(service)

@@ -154,7 +154,7 @@ JobOutcome run_job(const JobLaunch& launch, JobSink& sink) {
     std::vector<std::string> notes;
     if (resuming) {
       try {
-        io::restore_checkpoint(files.checkpoint_path(), meta.scenario_json, *sim, *probes);
+        io::restore_checkpoint(files.checkpoint_path(), meta, *sim, *probes);
         char t[32];
         std::snprintf(t, sizeof t, "%.6g", sim->time());
         notes.push_back(std::string("resumed from the checkpoint at t = ") + t + " s");

@@ -91,7 +91,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_path, "result file (HDF5) to write");
   app.add_option("--threads", threads, "worker threads (default: the scene's, else all cores)")->check(CLI::Range(0, 1024));
   app.add_option("--summary-json", summary_path, "write the run summary as JSON to this file");
-  app.add_option("--resume", resume_path, "continue from this checkpoint (RESULT.h5.checkpoint.h5)");
+  app.add_option("--resume", resume_path,
+                 "continue from this checkpoint (RESULT.h5.checkpoint.h5); the scene may differ from its own in "
+                 "run.end_time, output_interval, checkpoint_interval and threads only");
   app.add_flag("-q,--quiet", quiet, "no progress bar");
   try {
     app.parse(argc, argv);
@@ -146,9 +148,14 @@ int main(int argc, char** argv) {
   landslide::io::RunFiles<2> files(out_path, meta);
   if (!resume_path.empty()) {
     try {
-      landslide::io::restore_checkpoint(resume_path, meta.scenario_json, sim, probes);
+      landslide::io::restore_checkpoint(resume_path, meta, sim, probes);
     } catch (const std::exception& e) {
       std::cerr << "landslide-solve: cannot resume: " << e.what() << "\n";
+      return 2;
+    }
+    if (sim.time() >= setup.config.end_time) {
+      std::cerr << "landslide-solve: cannot resume: run.end_time (" << setup.config.end_time
+                << " s) is not after the checkpoint's time (" << sim.time() << " s)\n";
       return 2;
     }
   }

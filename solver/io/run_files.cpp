@@ -141,6 +141,7 @@ void RunFiles<D>::checkpoint(const sim::Simulation<D>& sim, const probes::ProbeS
     H5Handle file = create_file(path + ".tmp");
     set_attr(file.get(), "format", std::string("landslide-checkpoint/1"));
     set_attr(file.get(), "scenario_hash", scenario_hash(meta_.scenario_json));
+    if (!meta_.resume_json.empty()) set_attr(file.get(), "resume_hash", scenario_hash(meta_.resume_json));
     set_attr(file.get(), "time", sim.time());
     set_attr(file.get(), "dt", sim.dt());
     set_attr(file.get(), "step", static_cast<std::int64_t>(sim.step_count()));
@@ -172,14 +173,20 @@ void RunFiles<D>::checkpoint(const sim::Simulation<D>& sim, const probes::ProbeS
 }
 
 template <int D>
-void restore_checkpoint(const std::string& path, const std::string& scenario_json, sim::Simulation<D>& sim,
+void restore_checkpoint(const std::string& path, const RunMetadata& meta, sim::Simulation<D>& sim,
                         probes::ProbeSet<D>& probes) {
   H5Handle file = open_file_read(path);
   if (get_attr_str(file.get(), "format") != "landslide-checkpoint/1") {
     throw std::runtime_error(path + " is not a landslide checkpoint");
   }
-  if (get_attr_str(file.get(), "scenario_hash") != scenario_hash(scenario_json)) {
-    throw std::runtime_error(path + " was written for a different scenario");
+  // Checkpoints from before resume_hash existed hold only the whole scenario's hash.
+  const bool same = get_attr_str(file.get(), "scenario_hash") == scenario_hash(meta.scenario_json);
+  const bool resumable = !meta.resume_json.empty() && has_attr(file.get(), "resume_hash") &&
+                         get_attr_str(file.get(), "resume_hash") == scenario_hash(meta.resume_json);
+  if (!same && !resumable) {
+    throw std::runtime_error(path +
+                             " was written for a different scenario (only run.end_time, run.output_interval, "
+                             "run.checkpoint_interval and run.threads may differ)");
   }
   auto& store = sim.particles();
   if (get_attr_i64(file.get(), "particles") != static_cast<std::int64_t>(store.size()) ||
@@ -268,7 +275,7 @@ void RunFiles<D>::write_result(const sim::Simulation<D>& sim, const probes::Prob
 
 template class RunFiles<2>;
 template class RunFiles<3>;
-template void restore_checkpoint<2>(const std::string&, const std::string&, sim::Simulation<2>&, probes::ProbeSet<2>&);
-template void restore_checkpoint<3>(const std::string&, const std::string&, sim::Simulation<3>&, probes::ProbeSet<3>&);
+template void restore_checkpoint<2>(const std::string&, const RunMetadata&, sim::Simulation<2>&, probes::ProbeSet<2>&);
+template void restore_checkpoint<3>(const std::string&, const RunMetadata&, sim::Simulation<3>&, probes::ProbeSet<3>&);
 
 }  // namespace landslide::io

@@ -17,6 +17,11 @@ namespace landslide::io {
 
 struct RunMetadata {
   std::string scenario_json;   // the scenario as submitted (protobuf JSON)
+  // The scenario less what a resumed run may change: run.end_time, output_interval,
+  // checkpoint_interval and threads. A checkpoint resumes under a scenario that differs from
+  // its own only there: to run on past the end, or to take snapshots more often from the
+  // checkpoint while tracing a failure. Empty: only the same scenario resumes.
+  std::string resume_json;
   std::string scenario_name;
   std::string solver_version;
   std::vector<std::string> physics;  // the active terms (PhysicsPlan::describe)
@@ -56,10 +61,11 @@ class RunFiles final : public sim::Output<D> {
   std::vector<SnapshotInfo> snapshots_;
 };
 
-// Restores a simulation and its probes from a checkpoint written for the same scenario.
-// Throws std::runtime_error when the file does not match (other scenario, other size).
+// Restores a simulation and its probes from a checkpoint written for the same scenario, or for
+// one that differs only in what RunMetadata::resume_json leaves out. Throws std::runtime_error
+// when the file does not match (other scenario, other size).
 template <int D>
-void restore_checkpoint(const std::string& path, const std::string& scenario_json, sim::Simulation<D>& sim,
+void restore_checkpoint(const std::string& path, const RunMetadata& meta, sim::Simulation<D>& sim,
                         probes::ProbeSet<D>& probes);
 
 extern template class RunFiles<2>;

@@ -13,6 +13,12 @@ namespace landslide::scenefile {
 io::RunMetadata run_metadata(const v1::Scenario& scenario, const scene::Scene& scene, const sim::Config<2>& config) {
   io::RunMetadata meta;
   meta.scenario_json = scenario_to_json(scenario, false);
+  v1::Scenario resumable = scenario;
+  resumable.mutable_run()->clear_end_time();
+  resumable.mutable_run()->clear_output_interval();
+  resumable.mutable_run()->clear_checkpoint_interval();
+  resumable.mutable_run()->clear_threads();
+  meta.resume_json = scenario_to_json(resumable, false);
   meta.scenario_name = scenario.name();
   meta.solver_version = LANDSLIDE_VERSION;
   meta.physics = config.plan.describe();

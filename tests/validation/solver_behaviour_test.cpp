@@ -11,6 +11,8 @@
 #include "io/hdf5.hpp"
 #include "io/run_files.hpp"
 #include "scene/particle_layout.hpp"
+#include "scenefile/run_metadata.hpp"
+#include "scenefile/scene_file.hpp"
 #include "scene_run.hpp"
 
 namespace landslide::testing {
@@ -83,7 +85,7 @@ void expect_resume_bit_for_bit(const std::string& scene, const std::vector<std::
   ASSERT_TRUE(fs::exists(files.checkpoint_path()));
 
   auto resumed = prepare_scene(scene, overrides, 2);
-  io::restore_checkpoint(files.checkpoint_path(), metadata().scenario_json, *resumed.sim, *resumed.probes);
+  io::restore_checkpoint(files.checkpoint_path(), metadata(), *resumed.sim, *resumed.probes);
   EXPECT_EQ(resumed.sim->step_count(), first.sim->step_count());
   EXPECT_EQ(resumed.sim->drained_count(), first.sim->drained_count());
   std::printf("stopped after step %lld (%lld trades of trapped water); the continuous run made %lld\n",
@@ -169,8 +171,57 @@ TEST(Checkpoint, RefusesAnotherScenario) {
   auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml", kCoarseDamBreak, 2);
   io::RunFiles<2> files((dir / "r.h5").string(), metadata());
   files.checkpoint(*r.sim, *r.probes);
-  EXPECT_THROW(io::restore_checkpoint(files.checkpoint_path(), "{\"name\":\"other\"}", *r.sim, *r.probes),
-               std::runtime_error);
+  io::RunMetadata other = metadata();
+  other.scenario_json = "{\"name\":\"other\"}";
+  EXPECT_THROW(io::restore_checkpoint(files.checkpoint_path(), other, *r.sim, *r.probes), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+// The metadata the solver and the daemon write for a bundled scene with these overrides.
+io::RunMetadata scene_metadata(const std::string& scene, const std::vector<std::string>& overrides, const SceneRun& r) {
+  const auto loaded = scenefile::load_scene_file(source_path(scene), overrides);
+  return scenefile::run_metadata(loaded.scenario, scenefile::to_scene(loaded.scenario), r.config);
+}
+
+// A checkpoint resumes under a scenario that differs from its own only in the run's end time
+// and output: the run stopped at 0.03 s of a run to 0.04 s without snapshots goes on to 0.06 s
+// with a snapshot every 0.01 s, and lands where one run to 0.06 s does. Any other change is
+// refused, the fields that may differ named.
+TEST(Checkpoint, ResumesToALaterEndWithOtherSnapshotsButNotUnderOtherPhysics) {
+  const std::string scene = "scenes/dam_break_martin_moyce.yaml";
+  const std::vector<std::string> shorter = {"resolution.dx=0.004", "run.end_time=0.04", "run.output_interval=0"};
+  const std::vector<std::string> longer = {"resolution.dx=0.004", "run.end_time=0.06", "run.output_interval=0.01"};
+  const fs::path dir = temp_dir("checkpoint_run_on");
+  auto continuous = prepare_scene(scene, longer, 2);
+  sim::Observer<2> quiet;
+  ASSERT_EQ(sim::run(*continuous.sim, *continuous.probes, static_cast<sim::Output<2>*>(nullptr), quiet).status,
+            sim::RunStatus::Completed);
+
+  auto first = prepare_scene(scene, shorter, 2);
+  io::RunFiles<2> files((dir / "r.h5").string(), scene_metadata(scene, shorter, first));
+  StopAfter stop(*first.sim, 0.03);
+  ASSERT_EQ(sim::run(*first.sim, *first.probes, &files, stop).status, sim::RunStatus::Stopped);
+
+  std::vector<std::string> other_physics = longer;
+  other_physics.push_back("numerics.cfl=0.15");
+  auto refused = prepare_scene(scene, other_physics, 2);
+  try {
+    io::restore_checkpoint(files.checkpoint_path(), scene_metadata(scene, other_physics, refused), *refused.sim,
+                           *refused.probes);
+    ADD_FAILURE() << "a checkpoint resumed under another CFL number";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("only run.end_time, run.output_interval"), std::string::npos) << e.what();
+  }
+
+  auto resumed = prepare_scene(scene, longer, 2);
+  io::RunFiles<2> more((dir / "more.h5").string(), scene_metadata(scene, longer, resumed));
+  io::restore_checkpoint(files.checkpoint_path(), scene_metadata(scene, longer, resumed), *resumed.sim,
+                         *resumed.probes);
+  ASSERT_EQ(sim::run(*resumed.sim, *resumed.probes, &more, quiet).status, sim::RunStatus::Completed);
+  expect_identical_state(*continuous.sim, *resumed.sim);
+  EXPECT_EQ(continuous.series("front").values, resumed.series("front").values);
+  EXPECT_TRUE(fs::exists(dir / "more.h5.snapshots" / "snap_00004.h5"));  // t = 0.04 s, after the resume
+  EXPECT_FALSE(fs::exists(dir / "more.h5.snapshots" / "snap_00002.h5"));  // before it: not rewritten
   fs::remove_all(dir);
 }
 
