@@ -76,6 +76,13 @@ if(LANDSLIDE_SOLVER_TESTS)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/smoke_run.cmake)
     set_tests_properties(smoke.${stem} PROPERTIES LABELS smoke TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
   endforeach()
+  # landslide-solve --resume running on to a later end time, and its refusals (it runs the solver).
+  add_test(NAME cli.resume_run_on
+           COMMAND ${CMAKE_COMMAND} -DSOLVE=$<TARGET_FILE:landslide-solve>
+                   -DSCENE=${PROJECT_SOURCE_DIR}/scenes/dam_break_martin_moyce.yaml
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli_resume_run_on
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_run_on.cmake)
+  set_tests_properties(cli.resume_run_on PROPERTIES LABELS smoke TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endif()
 
 # The command-line contract of landslide-solve --validate: exit 0 and 2, field paths printed.
@@ -95,11 +102,6 @@ add_test(NAME cli.validate_json_override
          COMMAND ${CMAKE_COMMAND} -DSOLVE=$<TARGET_FILE:landslide-solve>
                  -DSCENE=${PROJECT_SOURCE_DIR}/scenes/dam_break_martin_moyce.yaml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_override.cmake)
-add_test(NAME cli.resume_run_on
-         COMMAND ${CMAKE_COMMAND} -DSOLVE=$<TARGET_FILE:landslide-solve>
-                 -DSCENE=${PROJECT_SOURCE_DIR}/scenes/dam_break_martin_moyce.yaml
-                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/cli_resume_run_on
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_run_on.cmake)
 
 if(LANDSLIDE_BUILD_SERVER)
   add_subdirectory(service)
