@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Benchmarks, one command: builds the release preset, then runs the water benchmarks
-# (speed vs error on V2 and on V3's wall pressure at 3 resolutions each, throughput on the
-# reference case with 1 and 2 threads, cost vs particle count at 4 sizes, memory per
-# particle). Results land in bench/results/ as JSON, Markdown and PNG, next to the previous
-# figures.
-#   bash bench/run.sh            # the water benchmarks (about 27 minutes on 2 cores)
-#   bash bench/run.sh --quick    # smaller cases, for a smoke check
+# Benchmarks, one command: builds the release preset (and, for the throughput table, the
+# release-native one), then runs the benchmark named. Results land in bench/results/ as JSON,
+# Markdown and PNG, next to the previous figures.
+#   bash bench/run.sh            # throughput (bench/throughput.py): the reference dam break on 2 and 1
+#                                # threads with the ratio to DualSPHysics, the fast slide under both
+#                                # couplings, the README main job's simulation, cost from 10 k to 1 M
+#                                # particles and bytes per particle, portable and native builds side
+#                                # by side (about 25 minutes on 2 cores); --quick for a smoke check
+#   bash bench/run.sh water      # the water benchmarks (speed vs error on V1, V2 and V3's wall
+#                                # pressure at 3 resolutions each, throughput and memory; about 27 minutes)
 #   bash bench/run.sh soil       # the soil benchmarks (bench/soil_bench.py: V4 run-out and deposit
 #                                # edge at 4 resolutions, the V5 aspect-ratio sweep; about 20 minutes)
 #   bash bench/run.sh v2-long    # V2's surge front to T = 9.6 against both column sizes of Martin &
@@ -55,6 +58,12 @@ elif [[ "${1:-}" == v2-long ]]; then
 elif [[ "${1:-}" == soil ]]; then
   shift
   /usr/bin/python3 bench/soil_bench.py --solver build/release/solver/landslide-solve "$@"
-else
+elif [[ "${1:-}" == water ]]; then
+  shift
   /usr/bin/python3 bench/water_bench.py --solver build/release/solver/landslide-solve "$@"
+else
+  cmake --preset release-native > /dev/null
+  cmake --build --preset release-native --target landslide-solve
+  /usr/bin/python3 bench/throughput.py --solver build/release/solver/landslide-solve \
+      --native build/release-native/solver/landslide-solve "$@"
 fi

@@ -179,7 +179,7 @@ def write_markdown(r, prev):
             return None
 
     lines = [f"# Water solver benchmarks ({r['date']}, {r['cpus']} CPUs{', quick' if r['quick'] else ''})", "",
-             "Produced by `bash bench/run.sh`. Particle-steps count every particle a step updates, walls included.",
+             "Produced by `bash bench/run.sh water`. Particle-steps count every particle a step updates, walls included.",
              f"Machine: {r.get('cpu_model', 'unknown')}. Previous figures (from the committed JSON before this run) in "
              "brackets; speeds compare only between runs on the same machine.", "",
              "## V1: still water in a tank (H = 0.5 m, to t = 10 sqrt(H/g) = 2.26 s)", "",

@@ -3,6 +3,8 @@ include(GoogleTest)
 add_executable(landslide_unit_tests
   unit/bingham_fluid_test.cpp
   unit/cell_grid_test.cpp
+  unit/neighbour_lists_test.cpp
+  unit/water_interactions_test.cpp
   unit/gauge_summary_test.cpp
   unit/geometry_test.cpp
   unit/heller_hager_test.cpp

@@ -10,10 +10,17 @@ struct ArtificialViscosity {
 
   // Π for a pair, given vᵢⱼ·xᵢⱼ and |xᵢⱼ|²; 0 for separating pairs.
   double pi(double v_dot_x, double r2, double c_mean, double rho_mean) const {
-    if (v_dot_x >= 0.0) return 0.0;
-    const double mu = h * v_dot_x / (r2 + 0.01 * h * h);
-    return (-alpha * c_mean * mu + beta * mu * mu) / rho_mean;
+    const double denom = r2 + eps2();
+    return pi_q(v_dot_x, denom, 1.0 / (denom * rho_mean), c_mean, rho_mean);
   }
+  // The same from denom = |xᵢⱼ|² + 0.01 h² and q = 1/(denom ρ̄), so that one division serves
+  // both quotients (μ = h vᵢⱼ·xᵢⱼ ρ̄ q, 1/ρ̄ = denom q) and a pair loop can share it with the
+  // kernel's 1/r. A select, not a branch, so pair loops vectorise.
+  double pi_q(double v_dot_x, double denom, double q, double c_mean, double rho_mean) const {
+    const double mu = h * v_dot_x * rho_mean * q;
+    return v_dot_x < 0.0 ? mu * (-alpha * c_mean + beta * mu) * denom * q : 0.0;
+  }
+  double eps2() const { return 0.01 * h * h; }
 };
 
 }  // namespace landslide::physics

@@ -20,25 +20,24 @@ struct CubicSpline {
       : h(h_), inv_h(1.0 / h_),
         alpha(D == 2 ? 10.0 / (7.0 * std::numbers::pi * h_ * h_) : 1.0 / (std::numbers::pi * h_ * h_ * h_)) {}
 
+  // Both pieces are evaluated and one is selected (no branch), so pair loops vectorise; the
+  // unselected piece may be infinite at r = 0 and is discarded.
   double w(double r) const {
     const double q = r * inv_h;
-    if (q < 1.0) return alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return alpha * 0.25 * t * t * t;
-    }
-    return 0.0;
+    const double t = 2.0 - q;
+    const double inner = alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const double outer = alpha * 0.25 * t * t * t;
+    return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
   }
-
-  double grad_factor(double r) const {
+  double grad_factor(double r) const { return grad_factor(r, 1.0 / r); }
+  // The same with 1/r given (a pair loop that shares one division among its quotients).
+  double grad_factor(double r, double inv_r) const {
     const double q = r * inv_h;
+    const double t = 2.0 - q;
     // dW/dq = α(−3q + 9/4 q²) for q < 1;  −3/4 α (2 − q)² for 1 ≤ q < 2.  F = dW/dq / (h r).
-    if (q < 1.0) return grad_scale * alpha * (-3.0 + 2.25 * q) * inv_h * inv_h;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -0.75 * grad_scale * alpha * t * t * inv_h / r;
-    }
-    return 0.0;
+    const double inner = grad_scale * alpha * (-3.0 + 2.25 * q) * inv_h * inv_h;
+    const double outer = -0.75 * grad_scale * alpha * t * t * inv_h * inv_r;
+    return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
   }
 };
 

@@ -18,20 +18,21 @@ struct WendlandC2 {
       : h(h_), inv_h(1.0 / h_),
         alpha(D == 2 ? 7.0 / (4.0 * std::numbers::pi * h_ * h_) : 21.0 / (16.0 * std::numbers::pi * h_ * h_ * h_)) {}
 
+  // Selects, not branches (pair loops vectorise).
   double w(double r) const {
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
     const double t2 = t * t;
-    return alpha * t2 * t2 * (2.0 * q + 1.0);
+    return q < 2.0 ? alpha * t2 * t2 * (2.0 * q + 1.0) : 0.0;
   }
 
   double grad_factor(double r) const {
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
-    return -5.0 * grad_scale * alpha * t * t * t * inv_h * inv_h;
+    return q < 2.0 ? -5.0 * grad_scale * alpha * t * t * t * inv_h * inv_h : 0.0;
   }
+  // The cubic spline's signature for a shared 1/r; Wendland's F needs none.
+  double grad_factor(double r, double /*inv_r*/) const { return grad_factor(r); }
 };
 
 }  // namespace landslide::physics

@@ -20,6 +20,10 @@
 #include "physics/wendland_c2.hpp"
 #include "physics/xsph.hpp"
 #include "scene/particle_layout.hpp"
+#include "interactions/water_soil_interface.hpp"
+#include "interactions/water_soil_seepage.hpp"
+#include "interactions/water_wall.hpp"
+#include "interactions/water_water.hpp"
 #include "sim/soil_evaluation.hpp"
 
 namespace landslide::sim {
@@ -35,6 +39,12 @@ constexpr std::uint8_t kSoil = static_cast<std::uint8_t>(scene::Phase::Soil);
 constexpr std::uint8_t kLost = static_cast<std::uint8_t>(scene::Phase::Lost);
 // Water and soil are the phases the integrator moves (Phase::Water = 0, Soil = 1).
 constexpr bool moves(std::uint8_t phase) { return phase <= kSoil; }
+// The neighbour lists' groups, and the skin in units of h. A skin s lists (1 + s/2)^D times
+// the pairs inside the support and lasts s/(2 u) steps at a fastest travel of u h a step; the
+// reference dam break's surge reaches u = 0.014, and storage is re-sorted (which rebuilds the
+// lists) every ten steps by default, so a wider skin than 0.2 buys few builds for many pairs.
+constexpr int kListWater = 0, kListSoil = 1, kListWall = 2;
+constexpr double kSkin = 0.2;
 
 const char* phase_name(std::uint8_t p) {
   switch (static_cast<scene::Phase>(p)) {
@@ -67,8 +77,12 @@ Simulation<D>::Simulation(Config<D> config, InitialParticles<D>&& init)
     : config_(std::move(config)),
       eos_(config_.water.rho0, config_.water.c0 > 0 ? config_.water.c0 : 1.0),
       store_(init.size(), {config_.plan.soil, config_.plan.xsph, config_.plan.soil_consistent_diffusion, config_.plan.separation}, typename sph::ParticleStore<D>::Deferred{}),
-      // Cells of h searched two deep: 5x5 cells hold fewer non-neighbours than 3x3 of 2h.
-      grid_(config_.grid_lo, config_.grid_hi, config_.h, init.size(), 2),
+      // Cells of h searched two deep: 5x5 cells hold fewer non-neighbours than 3x3 of 2h; with
+      // water, whose loops use the lists, cells of h + skin/2, so that the walk reaches 2h + skin.
+      grid_(config_.grid_lo, config_.grid_hi, config_.plan.water ? config_.h * (1.0 + 0.5 * kSkin) : config_.h,
+            init.size(), 2),
+      lists_(init.size()),
+      skin_(kSkin * config_.h),
       cubic_(physics::normalised_on_lattice<D>(physics::CubicSpline<D>(config_.h), config_.dx)),
       wendland_(physics::normalised_on_lattice<D>(physics::WendlandC2<D>(config_.h), config_.dx)) {
   const std::size_t n = init.size();
@@ -148,8 +162,41 @@ void Simulation<D>::restore(double time, double dt, std::int64_t step, std::int6
   dt_ = dt;
   step_ = step;
   drained_ = drained;
+  lists_stale_ = true;  // the positions are the checkpoint's
   const std::uint8_t* phase = store_.u8(Field::Phase);
   lost_ = std::count(phase, phase + store_.size(), static_cast<std::uint8_t>(scene::Phase::Lost));
+}
+
+// Water or soil over a side wall has left the tank even while the grid's padding still holds
+// it: parked now, it is taken out of the run (handle_outside) before it can fall down behind
+// the wall and reach the walls from their back. A lost particle stays parked wherever it was
+// lost, so that no pair loop takes it for water. The soil's loops walk the grid, so a run with
+// soil bins every step; the lists are rebuilt only when needed (their sums do not depend on when).
+template <int D>
+void Simulation<D>::update_neighbours(double support2) {
+  const std::size_t n = store_.size();
+  const Vec<D>* x = store_.vec(Field::Position);
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
+  // Only water's loops use the lists (a soil-only run has none).
+  const bool rebuild = config_.plan.water && (lists_stale_ || 2.0 * drift_ > skin_);
+  if (config_.plan.water && !rebuild && !config_.plan.soil) return;
+  outside_ = grid_.build(x, n, threads, [&](std::size_t i) {
+    return phase[i] == kLost || (moves(phase[i]) && over_a_side(x[i]));
+  });
+  if (!rebuild) return;
+  const double reach = std::sqrt(support2) + skin_;
+  // Walls gather only water (their extrapolation); water and soil gather every phase.
+  lists_.build(grid_, x, reach * reach, threads,
+               [&](std::size_t i) { return phase[i] != kLost; },
+               [&](std::size_t i, std::size_t j) {
+                 const std::uint8_t pj = phase[j];
+                 if (pj == kWater) return kListWater;
+                 if (phase[i] == kWall) return -1;
+                 return pj == kSoil ? kListSoil : pj == kWall ? kListWall : -1;
+               });
+  drift_ = 0.0;
+  lists_stale_ = false;
 }
 
 template <int D>
@@ -193,13 +240,16 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   const Vec<D> g = config_.gravity;
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
 
-  // Water or soil over a side wall has left the tank even while the grid's padding still holds
-  // it: parked now, it is taken out of the run (handle_outside) before it can fall down behind
-  // the wall and reach the walls from their back. A lost particle stays parked wherever it was
-  // lost, so that no pair loop takes it for water.
-  outside_ = grid_.build(x, n, threads, [&](std::size_t i) {
-    return phase[i] == kLost || (moves(phase[i]) && over_a_side(x[i]));
-  });
+  update_neighbours(support2);
+  // Calls f(j, r²) for each partner j in `group` of particle i inside the support, in storage order.
+  auto near = [&](std::size_t i, int group, auto&& f) {
+    const Vec<D> xi = x[i];
+    for (const std::int32_t k : lists_.group(i, group)) {
+      const auto j = static_cast<std::size_t>(k);
+      const double r2 = (xi - x[j]).squaredNorm();
+      if (r2 < support2) f(j, r2);
+    }
+  };
   const std::uint8_t* body = config_.plan.soil ? store_.u8(Field::Body) : nullptr;
   double* porosity = kSeepage ? store_.f64(Field::Porosity) : nullptr;
   double* drag = kSeepage ? store_.f64(Field::DragRate) : nullptr;
@@ -218,11 +268,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
     double n_i = 1.0;
     if constexpr (kSeepage) {
       double solid = 0.0, kappa = 0.0;
-      const Vec<D> xi = x[i];
-      grid_.for_each_neighbour(i, [&](std::size_t j) {
-        if (phase[j] != kSoil) return;
-        const double r2 = (xi - x[j]).squaredNorm();
-        if (r2 >= support2) return;
+      near(i, kListSoil, [&](std::size_t j, double r2) {
         const SoilMaterial& mat = materials[body[j]];
         const double w_ij = kernel.w(std::sqrt(r2)), vol_s = mat.mass / rp[j];
         const double n_s = mat.seepage.porosity(rp[j]);
@@ -247,11 +293,7 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
       const SoilMaterial& mat = materials[body[i]];
       const double n_s = mat.seepage.porosity(rp[i]);
       double w_sum = 0.0, p_sum = 0.0, kappa = 0.0;
-      const Vec<D> xi = x[i];
-      grid_.for_each_neighbour(i, [&](std::size_t j) {
-        if (phase[j] != kWater) return;
-        const double r2 = (xi - x[j]).squaredNorm();
-        if (r2 >= support2) return;
+      near(i, kListWater, [&](std::size_t j, double r2) {
         const double vw = vol[j] * kernel.w(std::sqrt(r2));
         w_sum += vw;
         p_sum += p[j] * vw;
@@ -269,17 +311,18 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   auto water_sums = [&](std::size_t i, double* all = nullptr) {
     physics::AdamiWallSums<D> sums;
     const Vec<D> xi = x[i];
-    grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
-      if (phase[j] != kWater) {
-        if (all) *all += kernel.w(std::sqrt(r2));
-        return;
-      }
+    near(i, kListWater, [&](std::size_t j, double r2) {
       const Vec<D> xij = xi - x[j];
       const double w_ij = kernel.w(std::sqrt(r2));
       if (all) *all += w_ij;
       // The true density: under the seepage coupling rp holds the partial density n ρ.
       sums.add(w_ij, p[j], kSeepage ? rp[j] / porosity[j] : rp[j], xij, vp[j]);
     });
+    if (all) {
+      auto add = [&](std::size_t, double r2) { *all += kernel.w(std::sqrt(r2)); };
+      near(i, kListSoil, add);
+      near(i, kListWall, add);
+    }
     return sums;
   };
 
@@ -309,6 +352,21 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
                                              config_.still_water_level, w.interface_separation};
   const bool xsph = config_.plan.xsph;
   sph::VecF<D>* xsph_v = xsph ? store_.vecf(Field::XsphVelocity) : nullptr;
+  const interactions::WaterWater<D, Kernel> water_water{kernel, support2, m, w.c0, w.xsph_epsilon, av, lam, ddt,
+                                                        x, vp, rp, pterm, vol, porosity};
+  const interactions::WaterOptions water_options{laminar, diffuse, xsph, kSeepage};
+  const interactions::WaterWall<D, Kernel> water_wall{kernel, support2, m, w.c0, laminar, av, lam, repulsion,
+                                                      x, vp, rp, pterm, flags};
+  // The water–soil interaction of the run's coupling (none: a type that is never called).
+  using WaterSoil = std::conditional_t<kInterface, interactions::WaterSoilInterface<D, Kernel>,
+                                       interactions::WaterSoilSeepage<D, Kernel>>;
+  const WaterSoil water_soil = [&] {
+    if constexpr (kInterface) {
+      return WaterSoil{kernel, support2, m, w.xsph_epsilon, separate, xsph, &coupling, &materials, x, vp, rp, pterm, body, share};
+    } else {
+      return WaterSoil{kernel, support2, dt_, &config_.seepage, &materials, x, vp, rp, p, porosity, drag, body};
+    }
+  }();
 
   if constexpr (kInterface) {
     // Soil particles: the pressure of a wall moving with them (soil_water_coupling.hpp), from
@@ -331,71 +389,25 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (phase[i] != kWater) continue;
-    const Vec<D> xi = x[i];
-    const Vec<D> vi = vp[i];
-    const double rhoi = rp[i];
-    const double pi_rho2 = pterm[i];
-    Vec<D> acc = g;
-    double rate = 0.0;
-    Vec<D> drift = Vec<D>::Zero();
     double w_soil = 0.0;
-    grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
-      const Vec<D> xij = xi - x[j];
-      const double r = std::sqrt(r2);
-      const double f = kernel.grad_factor(r);
-      const Vec<D> vij = vi - vp[j];
-      if constexpr (kInterface) {
-        if (phase[j] == kSoil) {
-          const double w_ij = separate || xsph ? kernel.w(r) : 0.0;
-          double gate = 0.0;
-          if (separate) {
-            w_soil += w_ij;
-            gate = physics::SoilWaterInterface::separation_gate(share[i], share[j]);
-          }
-          acc += coupling.water_factor(pi_rho2, pterm[j], rhoi, vij.dot(xij), r2, r, f, gate) * xij;
-          rate += physics::continuity_rate<D>(m, vij, xij) * f;
-          // Water beside a slide drifts partly with it (MODEL.md's remedy for penetration).
-          if (xsph) drift += physics::xsph_velocity<D>(w.xsph_epsilon, materials[body[j]].mass / rp[j], w_ij, vij);
-          return;
-        }
-      }
-      if constexpr (kSeepage) {
-        if (phase[j] == kSoil) {
-          // p∇n and drag (seepage_coupling.hpp); the soil takes no part in the continuity.
-          const SoilMaterial& mat = materials[body[j]];
-          const double vol_s = mat.mass / rp[j];
-          acc += seep.pressure_factor(p[i], rhoi, porosity[j], vol_s, f) * xij;
-          const double beta = seep.beta(mat.seepage, porosity[j], vij.norm());
-          const double relax = physics::SeepageCoupling::relaxation(dt_ * (drag[i] + drag[j]));
-          acc += physics::SeepageCoupling::drag_factor(beta, vol_s, kernel.w(r), rhoi, relax) * vij;
-          return;
-        }
-      }
-      const double rhoj = rp[j];
-      const bool wall = phase[j] == kWall;
-      const bool viscous = !wall || (flags[j] & sph::kNoSlip);
-      double scalar = physics::pressure_gradient_factor(m, pi_rho2, pterm[j]);
-      if (viscous && !laminar) scalar -= m * av.pi(vij.dot(xij), r2, w.c0, 0.5 * (rhoi + rhoj));
-      // Continuity sees the wall's own velocity (at rest), not its no-slip dummy velocity.
-      rate += physics::continuity_rate<D>(m, wall ? vi : vij, xij) * f;
-      // Density diffusion smooths ρ̄ toward its hydrostatic profile: not inside a slide's pores,
-      // where ρ̄ = n ρ must differ from the open water's.
-      if (diffuse && !wall && (!kSeepage || (porosity[i] >= 1.0 && porosity[j] >= 1.0))) {
-        rate += ddt.rate(rhoi, rhoj, xi[sph::kVertical] - x[j][sph::kVertical], f, vol[j]);
-      }
-      acc += (scalar * f) * xij;
-      if (viscous && laminar) acc += lam.factor(m, f, r2, rhoi, rhoj) * vij;
-      if (wall) acc += repulsion.factor(r) * xij;
-      // Walls take no part: their dummy velocities are not a flow to move with.
-      if (xsph && !wall) drift += physics::xsph_velocity<D>(w.xsph_epsilon, vol[j], kernel.w(r), vij);
-    });
-    a[i] = acc.template cast<float>();
-    drho[i] = static_cast<float>(rate);
-    if (xsph) xsph_v[i] = drift.template cast<float>();
+    interactions::WaterSums<D> sums;
+    const auto partners = lists_.group(i, kListWater);
+    water_water.gather(water_options, i, partners.begin(), partners.end(), sums);
+    const auto walls = lists_.group(i, kListWall);
+    water_wall.gather(i, walls.begin(), walls.end(), sums);
+    const auto soil = lists_.group(i, kListSoil);
+    if constexpr (kInterface) w_soil = water_soil.gather(i, soil.begin(), soil.end(), sums);
+    if constexpr (kSeepage) water_soil.gather(i, soil.begin(), soil.end(), sums);
+    a[i] = Vec<D>(g + sums.acc).template cast<float>();
+    drho[i] = static_cast<float>(sums.rate);
+    if (xsph) xsph_v[i] = sums.drift.template cast<float>();
     if (separate) {
       // The whole kernel sum only for the few water particles that touch soil.
       double w_all = 0.0;
-      if (w_soil > 0.0) grid_.for_each_within(i, x, support2, [&](std::size_t, double r2) { w_all += kernel.w(std::sqrt(r2)); });
+      if (w_soil > 0.0) {
+        auto add = [&](std::size_t, double r2) { w_all += kernel.w(std::sqrt(r2)); };
+        for (const int group : {kListWater, kListSoil, kListWall}) near(i, group, add);
+      }
       share_next[i] = static_cast<float>(w_soil > 0.0 ? w_soil / w_all : 0.0);
     }
   }
@@ -475,7 +487,9 @@ std::optional<Diagnostic> Simulation<D>::step() {
   const double half = 0.5 * dt;
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
 
-#pragma omp parallel for schedule(static) num_threads(threads)
+  double travel2 = 0.0;  // the longest drift of the step, squared (the lists' skin spends it)
+  bool escaped = false;  // water or soil left the grid or went over a side: the lists are rebuilt
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : travel2) reduction(|| : escaped)
   for (std::size_t i = 0; i < n; ++i) {
     if (!moves(phase[i])) continue;
     const Vec<D> ai = a[i].template cast<double>();
@@ -483,13 +497,18 @@ std::optional<Diagnostic> Simulation<D>::step() {
     rho[i] += half * drho[i];
     const physics::SoilDensityFloor* floor = floor_of(i);
     if (floor) rho[i] = floor->apply(rho[i]);
+    const Vec<D> x0 = x[i];
     x[i] += dt * v[i];
     if (xsph_v) x[i] += dt * xsph_v[i].template cast<double>();
+    travel2 = std::max(travel2, (x[i] - x0).squaredNorm());
+    if (grid_.cell_index(x[i]) < 0 || over_a_side(x[i])) escaped = true;
     vp[i] = v[i] + half * ai;
     rp[i] = rho[i] + half * drho[i];
     if (floor) rp[i] = floor->apply(rp[i]);
   }
   if (config_.plan.soil) kick_soil_stress(half, true);
+  drift_ += std::sqrt(travel2);
+  if (escaped) lists_stale_ = true;
 
   eval_time_ = time_ + dt;
   evaluate_rates();
@@ -517,6 +536,7 @@ std::optional<Diagnostic> Simulation<D>::step() {
   if (config_.sort_interval > 0 && step_ % config_.sort_interval == 0) {
     // Storage follows the cell order of the last build, so neighbours sit close in memory.
     store_.permute(grid_.sorted());
+    lists_stale_ = true;
   }
   return check_and_choose_dt();
 }
@@ -553,6 +573,7 @@ void Simulation<D>::drain_trapped_water() {
       if (partner == n || !rule.trapped(soil, all)) continue;
       std::swap(x[i], x[partner]);
       ++drained_;
+      lists_stale_ = true;
     }
   };
   if (config_.kernel == scene::Kernel::WendlandC2) drain(wendland_);

@@ -21,6 +21,7 @@
 #include "sim/config.hpp"
 #include "sim/diagnostic.hpp"
 #include "sph/cell_grid.hpp"
+#include "sph/neighbour_lists.hpp"
 #include "sph/particle_store.hpp"
 
 namespace landslide::sim {
@@ -35,7 +36,12 @@ class Simulation {
   Simulation(Config<D> config, InitialParticles<D>&& initial);
 
   const Config<D>& config() const { return config_; }
-  sph::ParticleStore<D>& particles() { return store_; }
+  // Mutable access may move particles (a checkpoint's restore, a test's set-up), so the
+  // neighbour lists are rebuilt at the next evaluation.
+  sph::ParticleStore<D>& particles() {
+    lists_stale_ = true;
+    return store_;
+  }
   const sph::ParticleStore<D>& particles() const { return store_; }
   std::size_t size() const { return store_.size(); }
   std::size_t fluid_count() const { return fluid_count_; }
@@ -61,6 +67,7 @@ class Simulation {
   template <CouplingMode C, typename Kernel>
   void evaluate(const Kernel& kernel);
   void evaluate_rates();
+  void update_neighbours(double support2);
   std::optional<Diagnostic> check_and_choose_dt();
   Diagnostic diagnose(std::size_t i, std::string quantity, double value, std::string advice) const;
   std::optional<Diagnostic> handle_outside();
@@ -76,6 +83,13 @@ class Simulation {
   physics::TaitEos eos_;
   sph::ParticleStore<D> store_;
   sph::CellGrid<D> grid_;
+  // The partners of each particle by phase (kListWater, kListSoil, kListWall), listed out to
+  // the support plus skin_ and rebuilt once a pair may have closed by skin_ (drift_ bounds
+  // every particle's travel since the build), or when positions jumped or a particle left the
+  // grid (lists_stale_).
+  sph::NeighbourLists<D, 3> lists_;
+  double skin_ = 0.0, drift_ = 0.0;
+  bool lists_stale_ = true;
   // The run's kernels, their gradients normalised on the lattice once (the scene picks one).
   physics::CubicSpline<D> cubic_;
   physics::WendlandC2<D> wendland_;

@@ -1,9 +1,9 @@
 #pragma once
 // Cell-linked neighbour grid: cells over a padded box, searched `span` cells deep so that
 // span · cell edge ≥ the kernel support; each step a counting sort lists particle indices by
-// cell, and interaction loops walk the (2·span + 1)^D neighbouring cells' index ranges (no
-// stored neighbour lists). The cells of a row are consecutive in the sorted list, so each row
-// is one contiguous range.
+// cell, and interaction loops walk the (2·span + 1)^D neighbouring cells' index ranges (the
+// soil's loops do; the water's use the Verlet lists built on it, neighbour_lists.hpp). The
+// cells of a row are consecutive in the sorted list, so each row is one contiguous range.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -36,6 +36,8 @@ class CellGrid {
   bool parked(std::size_t i) const { return static_cast<std::size_t>(cell_of_[i]) == cell_count(); }
   int dim(int a) const { return dims_[a]; }
   double cell_size() const { return size_; }
+  // The distance every walk is sure to reach: span cells from the particle's own cell.
+  double reach() const { return span_ * size_; }
 
   // Cell index of a position, or -1 outside the grid.
   std::int64_t cell_index(const Vec<D>& x) const {
