@@ -9,8 +9,8 @@ add_library(landslide_solver STATIC
   io/hdf5.cpp
   io/run_files.cpp
   probes/probe_set.cpp
+  run/loop.cpp
   sim/initial_settling.cpp
-  sim/run.cpp
   sim/setup.cpp
   sim/simulation.cpp
   screening/heller_hager.cpp

@@ -12,7 +12,7 @@
 #include "scenefile/run_metadata.hpp"
 #include "scenefile/scene_file.hpp"
 #include "scenefile/translate.hpp"
-#include "sim/run.hpp"
+#include "run/loop.hpp"
 #include "sim/initial_settling.hpp"
 #include "sim/setup.hpp"
 
@@ -60,7 +60,7 @@ void publish_progress(const JobLaunch& launch, JobSink& sink, const v1::JobProgr
 }
 
 // Feeds the daemon from inside the run loop; runs on the job's own thread.
-class JobObserver final : public sim::Observer<2> {
+class JobObserver final : public run::Observer<2> {
  public:
   JobObserver(const JobLaunch& launch, JobSink& sink, const sim::Simulation<2>& sim, double threshold)
       : launch_(launch), sink_(sink), sim_(sim), threshold_(threshold) {}
@@ -186,23 +186,23 @@ JobOutcome run_job(const JobLaunch& launch, JobSink& sink) {
     for (const auto& note : notes) observer.warn(note);
     sink.on_gauges(launch.job_id, probes->series(), true);
 
-    sim::RunOptions options;
+    run::LoopOptions options;
     options.progress_interval = launch.progress_interval;
-    const auto run = sim::run(*sim, *probes, &files, observer, options);
+    const auto ran = run::loop(*sim, *probes, &files, observer, options);
     observer.publish_summary();
-    if (run.status == sim::RunStatus::Failed) {
-      outcome.error = run.diagnostic->message();
+    if (ran.status == sim::RunStatus::Failed) {
+      outcome.error = ran.diagnostic->message();
       return outcome;
     }
-    if (run.status == sim::RunStatus::Stopped && launch.control->stop.load() == StopRequest::Drain) {
+    if (ran.status == sim::RunStatus::Stopped && launch.control->stop.load() == StopRequest::Drain) {
       outcome.end = RunEnd::Drained;
       return outcome;
     }
     fault_point("result.before_write");
-    files.write_result(*sim, *probes, run, threshold);
+    files.write_result(*sim, *probes, ran, threshold);
     outcome.result_path = files.result_path();
     outcome.result_sha256 = sha256_file_hex(files.result_path(), outcome.result_bytes);
-    outcome.end = run.status == sim::RunStatus::Completed ? RunEnd::Succeeded : RunEnd::Cancelled;
+    outcome.end = ran.status == sim::RunStatus::Completed ? RunEnd::Succeeded : RunEnd::Cancelled;
     fault_point("result.written");
   } catch (const std::exception& e) {
     // HDF5 and file-system failures (disk full, unwritable directory) end this job only. Its

@@ -22,7 +22,7 @@
 #include "scenefile/run_metadata.hpp"
 #include "scenefile/scene_file.hpp"
 #include "scenefile/translate.hpp"
-#include "sim/run.hpp"
+#include "run/loop.hpp"
 #include "sim/initial_settling.hpp"
 #include "sim/setup.hpp"
 
@@ -31,7 +31,7 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
-class TerminalObserver final : public landslide::sim::Observer<2> {
+class TerminalObserver final : public landslide::run::Observer<2> {
  public:
   explicit TerminalObserver(bool bar) : bar_(bar) {}
   // The run's progress, and the settling pre-phase's before it (its line ends when it is done).
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
 
   landslide::sim::RunOutcome outcome;
   try {
-    outcome = landslide::sim::run(sim, probes, &files, observer);
+    outcome = landslide::run::loop(sim, probes, &files, observer);
   } catch (const std::exception& e) {
     observer.finish();
     std::cerr << "landslide-solve: " << e.what() << "\n";

@@ -5,7 +5,8 @@
 #include <string>
 
 #include "probes/probe_set.hpp"
-#include "sim/run.hpp"
+#include "sim/run_outcome.hpp"
+#include "sim/simulation.hpp"
 
 namespace landslide::app {
 

@@ -10,8 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "io/writer.hpp"
 #include "probes/probe_set.hpp"
-#include "sim/run.hpp"
+#include "sim/run_outcome.hpp"
 
 namespace landslide::io {
 
@@ -29,7 +30,7 @@ struct RunMetadata {
 };
 
 template <int D>
-class RunFiles final : public sim::Output<D> {
+class RunFiles final : public Writer<D> {
  public:
   RunFiles(std::string result_path, RunMetadata meta);
 

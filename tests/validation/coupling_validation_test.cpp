@@ -142,8 +142,8 @@ Pocket plant_a_pocket_and_run(const std::vector<std::string>& overrides) {
   SceneRun r = prepare_scene("tests/scenes/submerged_heap.yaml", o, 2);
   const std::int32_t id = plant_water_pocket(r, {1.01, 0.09}, {0.21, 0.09});
   auto& store = r.sim->particles();
-  sim::Observer<2> quiet;
-  r.outcome = sim::run(*r.sim, *r.probes, static_cast<sim::Output<2>*>(nullptr), quiet);
+  run::Observer<2> quiet;
+  r.outcome = run::loop(*r.sim, *r.probes, static_cast<io::Writer<2>*>(nullptr), quiet);
   EXPECT_EQ(r.outcome.status, sim::RunStatus::Completed);
   Pocket out{water_deeper_than_dx_in_soil(r), r.sim->drained_count(), 0.0};
   const std::int32_t* ids = store.i32(sph::Field::Id);

@@ -11,7 +11,7 @@
 #include "probes/probe_set.hpp"
 #include "scenefile/scene_file.hpp"
 #include "scenefile/translate.hpp"
-#include "sim/run.hpp"
+#include "run/loop.hpp"
 #include "sim/setup.hpp"
 
 namespace landslide::testing {
@@ -72,10 +72,10 @@ inline std::int32_t plant_water_pocket(SceneRun& r, const sph::Vec<2>& soil_at, 
 }
 
 inline SceneRun run_scene(const std::string& rel, const std::vector<std::string>& overrides, int threads = 1,
-                          sim::Output<2>* output = nullptr) {
+                          io::Writer<2>* output = nullptr) {
   SceneRun r = prepare_scene(rel, overrides, threads);
-  sim::Observer<2> quiet;
-  r.outcome = sim::run(*r.sim, *r.probes, output, quiet);
+  run::Observer<2> quiet;
+  r.outcome = run::loop(*r.sim, *r.probes, output, quiet);
   return r;
 }
 

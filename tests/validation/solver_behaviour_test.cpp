@@ -36,7 +36,7 @@ void expect_identical_state(const sim::Simulation<2>& a, const sim::Simulation<2
   }
 }
 
-class StopAfter final : public sim::Observer<2> {
+class StopAfter final : public run::Observer<2> {
  public:
   StopAfter(const sim::Simulation<2>& s, double t) : sim_(s), t_(t) {}
   bool should_stop() override { return sim_.time() >= t_; }
@@ -71,8 +71,8 @@ void expect_resume_bit_for_bit(const std::string& scene, const std::vector<std::
   const fs::path dir = temp_dir(tag);
   auto continuous = prepare_scene(scene, overrides, 2);
   start(continuous);
-  sim::Observer<2> quiet;
-  continuous.outcome = sim::run(*continuous.sim, *continuous.probes, static_cast<sim::Output<2>*>(nullptr), quiet);
+  run::Observer<2> quiet;
+  continuous.outcome = run::loop(*continuous.sim, *continuous.probes, static_cast<io::Writer<2>*>(nullptr), quiet);
   ASSERT_EQ(continuous.outcome.status, sim::RunStatus::Completed);
 
   // Interrupted at t_stop: the stop writes a checkpoint.
@@ -80,7 +80,7 @@ void expect_resume_bit_for_bit(const std::string& scene, const std::vector<std::
   start(first);
   io::RunFiles<2> files((dir / "r.h5").string(), metadata());
   StopAfter stop(*first.sim, t_stop);
-  const auto stopped = sim::run(*first.sim, *first.probes, &files, stop);
+  const auto stopped = run::loop(*first.sim, *first.probes, &files, stop);
   ASSERT_EQ(stopped.status, sim::RunStatus::Stopped);
   ASSERT_TRUE(fs::exists(files.checkpoint_path()));
 
@@ -91,7 +91,7 @@ void expect_resume_bit_for_bit(const std::string& scene, const std::vector<std::
   std::printf("stopped after step %lld (%lld trades of trapped water); the continuous run made %lld\n",
               static_cast<long long>(first.sim->step_count()), static_cast<long long>(first.sim->drained_count()),
               static_cast<long long>(continuous.sim->drained_count()));
-  ASSERT_EQ(sim::run(*resumed.sim, *resumed.probes, &files, quiet).status, sim::RunStatus::Completed);
+  ASSERT_EQ(run::loop(*resumed.sim, *resumed.probes, &files, quiet).status, sim::RunStatus::Completed);
 
   expect_identical_state(*continuous.sim, *resumed.sim);
   EXPECT_EQ(continuous.sim->drained_count(), resumed.sim->drained_count());
@@ -193,14 +193,14 @@ TEST(Checkpoint, ResumesToALaterEndWithOtherSnapshotsButNotUnderOtherPhysics) {
   const std::vector<std::string> longer = {"resolution.dx=0.004", "run.end_time=0.06", "run.output_interval=0.01"};
   const fs::path dir = temp_dir("checkpoint_run_on");
   auto continuous = prepare_scene(scene, longer, 2);
-  sim::Observer<2> quiet;
-  ASSERT_EQ(sim::run(*continuous.sim, *continuous.probes, static_cast<sim::Output<2>*>(nullptr), quiet).status,
+  run::Observer<2> quiet;
+  ASSERT_EQ(run::loop(*continuous.sim, *continuous.probes, static_cast<io::Writer<2>*>(nullptr), quiet).status,
             sim::RunStatus::Completed);
 
   auto first = prepare_scene(scene, shorter, 2);
   io::RunFiles<2> files((dir / "r.h5").string(), scene_metadata(scene, shorter, first));
   StopAfter stop(*first.sim, 0.03);
-  ASSERT_EQ(sim::run(*first.sim, *first.probes, &files, stop).status, sim::RunStatus::Stopped);
+  ASSERT_EQ(run::loop(*first.sim, *first.probes, &files, stop).status, sim::RunStatus::Stopped);
 
   std::vector<std::string> other_physics = longer;
   other_physics.push_back("numerics.cfl=0.15");
@@ -217,7 +217,7 @@ TEST(Checkpoint, ResumesToALaterEndWithOtherSnapshotsButNotUnderOtherPhysics) {
   const auto resumed_metadata = scene_metadata(scene, longer, resumed);
   io::RunFiles<2> more((dir / "more.h5").string(), resumed_metadata);
   io::restore_checkpoint(files.checkpoint_path(), resumed_metadata, *resumed.sim, *resumed.probes);
-  ASSERT_EQ(sim::run(*resumed.sim, *resumed.probes, &more, quiet).status, sim::RunStatus::Completed);
+  ASSERT_EQ(run::loop(*resumed.sim, *resumed.probes, &more, quiet).status, sim::RunStatus::Completed);
   expect_identical_state(*continuous.sim, *resumed.sim);
   EXPECT_EQ(continuous.series("front").values, resumed.series("front").values);
   EXPECT_TRUE(fs::exists(dir / "more.h5.snapshots" / "snap_00004.h5"));  // t = 0.04 s, after the resume
@@ -323,8 +323,8 @@ TEST(Guard, SplashOverTheTopIsRemovedNotFatal) {
   r.sim->particles().vec(Field::Position)[i][1] = r.config.domain_hi[1] + 0.5;
   EXPECT_FALSE(r.sim->step());
   EXPECT_EQ(r.sim->lost_count(), 1);
-  sim::Observer<2> quiet;
-  EXPECT_EQ(sim::run(*r.sim, *r.probes, static_cast<sim::Output<2>*>(nullptr), quiet).status,
+  run::Observer<2> quiet;
+  EXPECT_EQ(run::loop(*r.sim, *r.probes, static_cast<io::Writer<2>*>(nullptr), quiet).status,
             sim::RunStatus::Completed);
 }
 
@@ -349,8 +349,8 @@ TEST(Guard, SplashOverASideWallIsRemovedBeforeItFallsBehindIt) {
   const std::size_t k = static_cast<std::size_t>(std::find(ids, ids + r.sim->size(), id) - ids);
   ASSERT_LT(k, r.sim->size());
   EXPECT_FALSE(r.sim->in_grid(k));
-  sim::Observer<2> quiet;
-  EXPECT_EQ(sim::run(*r.sim, *r.probes, static_cast<sim::Output<2>*>(nullptr), quiet).status,
+  run::Observer<2> quiet;
+  EXPECT_EQ(run::loop(*r.sim, *r.probes, static_cast<io::Writer<2>*>(nullptr), quiet).status,
             sim::RunStatus::Completed);
 }
 
@@ -359,8 +359,8 @@ TEST(ResultFiles, LayoutReadableAsDocumented) {
   auto r = prepare_scene("scenes/dam_break_martin_moyce.yaml",
                          {"resolution.dx=0.004", "run.end_time=0.02", "run.output_interval=0.01"}, 2);
   io::RunFiles<2> files((dir / "r.h5").string(), metadata());
-  sim::Observer<2> quiet;
-  const auto outcome = sim::run(*r.sim, *r.probes, &files, quiet);
+  run::Observer<2> quiet;
+  const auto outcome = run::loop(*r.sim, *r.probes, &files, quiet);
   files.write_result(*r.sim, *r.probes, outcome, 0.001);
 
   auto f = io::open_file_read(files.result_path());
@@ -642,8 +642,8 @@ TEST(ThreeD, SmallDamBreakRunsStably) {
   }
   sim::Simulation<3> s(c, std::move(ip));
   probes::ProbeSet<3> probes(c);
-  sim::Observer<3> quiet;
-  const auto outcome = sim::run(s, probes, static_cast<sim::Output<3>*>(nullptr), quiet);
+  run::Observer<3> quiet;
+  const auto outcome = run::loop(s, probes, static_cast<io::Writer<3>*>(nullptr), quiet);
   ASSERT_EQ(outcome.status, sim::RunStatus::Completed) << outcome.diagnostic->message();
   const auto& front = probes.series()[0];
   EXPECT_NEAR(front.values.front(), 0.09, 1e-9);

@@ -1,8 +1,10 @@
-#include "sim/run.hpp"
+#include "run/loop.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
-namespace landslide::sim {
+namespace landslide::run {
 namespace {
 
 // Periodic events fire at k·interval, the first at t = 0: by time t (having fired at t)
@@ -15,8 +17,8 @@ int fired_by(double t, double interval) {
 }  // namespace
 
 template <int D>
-RunOutcome run(Simulation<D>& sim, probes::ProbeSet<D>& probes, Output<D>* output, Observer<D>& observer,
-               const RunOptions& options) {
+sim::RunOutcome loop(sim::Simulation<D>& sim, probes::ProbeSet<D>& probes, io::Writer<D>* output,
+                     Observer<D>& observer, const LoopOptions& options) {
   using clock = std::chrono::steady_clock;
   const auto& c = sim.config();
   const auto start = clock::now();
@@ -27,11 +29,11 @@ RunOutcome run(Simulation<D>& sim, probes::ProbeSet<D>& probes, Output<D>* outpu
   const bool fresh = sim.step_count() == 0;
   int snapshot = fresh ? (c.output_interval > 0.0 ? 0 : -1) : fired_by(sim.time(), c.output_interval);
   int checkpoint = fresh ? 1 : fired_by(sim.time(), c.checkpoint_interval);
-  RunOutcome out;
+  sim::RunOutcome out;
 
   auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
   auto progress = [&] {
-    Progress p;
+    sim::Progress p;
     p.time = sim.time();
     p.end_time = c.end_time;
     p.dt = sim.dt();
@@ -59,12 +61,12 @@ RunOutcome run(Simulation<D>& sim, probes::ProbeSet<D>& probes, Output<D>* outpu
 
   while (sim.time() < c.end_time - 1e-12) {
     if (observer.should_stop()) {
-      out.status = RunStatus::Stopped;
+      out.status = sim::RunStatus::Stopped;
       if (output) output->checkpoint(sim, probes);
       break;
     }
     if (auto d = sim.step()) {
-      out.status = RunStatus::Failed;
+      out.status = sim::RunStatus::Failed;
       out.diagnostic = d;
       break;
     }
@@ -75,15 +77,17 @@ RunOutcome run(Simulation<D>& sim, probes::ProbeSet<D>& probes, Output<D>* outpu
       observer.on_progress(progress());
     }
   }
-  const Progress last = progress();
-  if (out.status != RunStatus::Failed) observer.on_progress(last);
+  const sim::Progress last = progress();
+  if (out.status != sim::RunStatus::Failed) observer.on_progress(last);
   out.steps = sim.step_count() - first_step;
   out.wall_seconds = last.wall_seconds;
   out.particle_steps_per_second = last.particle_steps_per_second;
   return out;
 }
 
-template RunOutcome run<2>(Simulation<2>&, probes::ProbeSet<2>&, Output<2>*, Observer<2>&, const RunOptions&);
-template RunOutcome run<3>(Simulation<3>&, probes::ProbeSet<3>&, Output<3>*, Observer<3>&, const RunOptions&);
+template sim::RunOutcome loop<2>(sim::Simulation<2>&, probes::ProbeSet<2>&, io::Writer<2>*, Observer<2>&,
+                                 const LoopOptions&);
+template sim::RunOutcome loop<3>(sim::Simulation<3>&, probes::ProbeSet<3>&, io::Writer<3>*, Observer<3>&,
+                                 const LoopOptions&);
 
-}  // namespace landslide::sim
+}  // namespace landslide::run
