@@ -10,6 +10,7 @@ add_library(landslide_solver STATIC
   io/run_files.cpp
   probes/probe_set.cpp
   run/loop.cpp
+  run/run.cpp
   sim/initial_settling.cpp
   sim/setup.cpp
   sim/simulation.cpp
@@ -23,6 +24,8 @@ add_library(landslide_solver STATIC
   scene/validate_materials.cpp
 )
 target_include_directories(landslide_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The version the result files record (run/run.cpp), on that file only: a new version rebuilds one file.
+set_source_files_properties(run/run.cpp PROPERTIES COMPILE_DEFINITIONS LANDSLIDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(landslide_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX hdf5::hdf5 PRIVATE landslide_warnings)
 
 # Scene files: YAML -> protobuf JSON mapping -> landslide.v1.Scenario -> scene::Scene.
@@ -33,10 +36,9 @@ add_library(landslide_scenefile STATIC
   scenefile/report_text.cpp
   scenefile/scene_file.cpp
   scenefile/translate.cpp
-  scenefile/run_metadata.cpp
+  scenefile/scenario_record.cpp
 )
 target_include_directories(landslide_scenefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(landslide_scenefile PRIVATE LANDSLIDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(landslide_scenefile PUBLIC landslide_solver landslide_proto
                       PRIVATE yaml-cpp landslide_warnings)
 

@@ -29,6 +29,7 @@ if(LANDSLIDE_SOLVER_TESTS)
   # Solver behaviour (checkpoints, determinism, guards, output, 3D) and the soil hard cases: short
   # runs that every preset's sanitizer also sees.
   add_executable(landslide_solver_tests
+    validation/run_layer_test.cpp
     validation/scene_property_test.cpp
     validation/soil_hard_cases_test.cpp
     validation/solver_behaviour_test.cpp

@@ -6,15 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "io/run_files.hpp"
 #include "jobs/fault_point.hpp"
 #include "jobs/sha256.hpp"
-#include "scenefile/run_metadata.hpp"
-#include "scenefile/scene_file.hpp"
+#include "run/run.hpp"
+#include "scenefile/scenario_record.hpp"
 #include "scenefile/translate.hpp"
-#include "run/loop.hpp"
-#include "sim/initial_settling.hpp"
-#include "sim/setup.hpp"
 
 namespace landslide::server {
 namespace {
@@ -59,19 +55,25 @@ void publish_progress(const JobLaunch& launch, JobSink& sink, const v1::JobProgr
   sink.on_event(launch.job_id, std::move(event));
 }
 
-// Feeds the daemon from inside the run loop; runs on the job's own thread.
-class JobObserver final : public run::Observer<2> {
+// Feeds the daemon from inside the run; runs on the job's own thread.
+class JobObserver final : public run::Listener {
  public:
-  JobObserver(const JobLaunch& launch, JobSink& sink, const sim::Simulation<2>& sim, double threshold)
-      : launch_(launch), sink_(sink), sim_(sim), threshold_(threshold) {}
+  JobObserver(const JobLaunch& launch, JobSink& sink) : launch_(launch), sink_(sink) {}
 
+  void on_note(const std::string& note) override { warn(note); }
+  void on_start(const sim::Simulation<2>& sim, const probes::ProbeSet<2>& probes) override {
+    sim_ = &sim;
+    threshold_ = probes::arrival_threshold(sim.config().dx);
+    sink_.on_gauges(launch_.job_id, probes.series(), true);
+  }
   void on_progress(const sim::Progress& p) override {
     publish_progress(launch_, sink_, progress_of(p));
+    if (p.settling) return;  // the run has not started: no samples yet, no particle lost
     if (++progress_events_ % 5 == 0 && probes_) publish_summary();
     // Told as the count doubles (1, 2, 4, ...), not at every progress event of a splashy run.
-    if (sim_.lost_count() >= next_lost_warning_) {
-      next_lost_warning_ = 2 * sim_.lost_count();
-      warn(std::to_string(sim_.lost_count()) + " water particles have left over the top of the domain (splash)");
+    if (sim_->lost_count() >= next_lost_warning_) {
+      next_lost_warning_ = 2 * sim_->lost_count();
+      warn(std::to_string(sim_->lost_count()) + " water particles have left over the top of the domain (splash)");
     }
   }
   void on_samples(const probes::ProbeSet<2>& probes, int) override {
@@ -96,9 +98,9 @@ class JobObserver final : public run::Observer<2> {
  private:
   const JobLaunch& launch_;
   JobSink& sink_;
-  const sim::Simulation<2>& sim_;
-  const double threshold_;
-  const probes::ProbeSet<2>* probes_ = nullptr;
+  const sim::Simulation<2>* sim_ = nullptr;  // from on_start
+  double threshold_ = 0.0;
+  const probes::ProbeSet<2>* probes_ = nullptr;  // from the first samples
   int progress_events_ = 0;
   std::int64_t next_lost_warning_ = 1;
   std::int64_t next_inside_warning_ = 1;
@@ -117,6 +119,23 @@ std::string write_failure(const std::string& job_dir, const std::string& what, i
   return "cannot write the job's files: " + what + "; its partial files were removed";
 }
 
+// The outcome of a job whose run did not start.
+JobOutcome not_started(const JobLaunch& launch, const run::NotStarted& e) {
+  JobOutcome outcome;
+  switch (e.why) {
+    case run::NotStarted::Why::Stopped:
+      outcome.end = launch.control->stop.load() == StopRequest::Drain ? RunEnd::Drained : RunEnd::Cancelled;
+      break;
+    case run::NotStarted::Why::NoDirectory:
+      outcome.error = "cannot create the job directory '" + launch.job_dir + "': " + e.reason;
+      break;
+    default:
+      outcome.error = e.what();
+      break;
+  }
+  return outcome;
+}
+
 }  // namespace
 
 JobOutcome run_job(const JobLaunch& launch, JobSink& sink) {
@@ -126,69 +145,23 @@ JobOutcome run_job(const JobLaunch& launch, JobSink& sink) {
     outcome.error = "the stored scenario cannot be read (corrupt job record)";
     return outcome;
   }
-  scene::Scene scene = scenefile::to_scene(scenario);
-  if (!(scene.run.checkpoint_interval > 0.0)) {
-    scene.run.checkpoint_interval =
-        launch.default_checkpoint_interval > 0.0 ? launch.default_checkpoint_interval : scene.run.end_time / 10.0;
+  run::Request request;
+  request.scene = scenefile::to_scene(scenario);
+  auto& settings = request.scene.run;
+  if (!(settings.checkpoint_interval > 0.0)) {
+    settings.checkpoint_interval =
+        launch.default_checkpoint_interval > 0.0 ? launch.default_checkpoint_interval : settings.end_time / 10.0;
   }
+  request.scenario = scenefile::scenario_record(scenario);
+  request.result_path = (std::filesystem::path(launch.job_dir) / "result.h5").string();
+  request.threads = launch.threads;
   // A job resumed after a restart takes the settled stress from its checkpoint.
-  const std::string result_path = (std::filesystem::path(launch.job_dir) / "result.h5").string();
-  const bool resuming = std::filesystem::exists(io::RunFiles<2>::checkpoint_path_for(result_path));
-  // Sets the scene up into `setup`; false, with `outcome` filled, when the scene cannot run or
-  // a cancel or a drain stopped the settling of a slide's initial stress.
-  sim::SettlingWatch watch;
-  watch.should_stop = [&launch] { return launch.control->stop.load() != StopRequest::None; };
-  watch.progress = [&](const sim::Progress& p) { publish_progress(launch, sink, progress_of(p)); };
-  watch.interval = launch.progress_interval;
-  sim::Setup2 setup;
-  const auto set_up = [&](bool settle) {
-    try {
-      setup = sim::setup_2d(scene, launch.threads, settle, watch);
-      setup.config.threads = launch.threads;
-      return true;
-    } catch (const sim::SetupStopped&) {
-      outcome.end = launch.control->stop.load() == StopRequest::Drain ? RunEnd::Drained : RunEnd::Cancelled;
-    } catch (const std::invalid_argument& e) {
-      outcome.error = e.what();
-    }
-    return false;
-  };
-  if (!set_up(!resuming)) return outcome;
-
-  std::error_code ec;
-  std::filesystem::create_directories(launch.job_dir, ec);
-  if (ec) {
-    outcome.error = "cannot create the job directory '" + launch.job_dir + "': " + ec.message();
-    return outcome;
-  }
-  const auto meta = scenefile::run_metadata(scenario, scene, setup.config);
-  const double threshold = probes::arrival_threshold(setup.config.dx);
+  request.start = run::Start::OwnCheckpointIfAny;
+  request.progress_interval = launch.progress_interval;
+  JobObserver observer(launch, sink);
   try {
-    auto sim = std::make_unique<sim::Simulation<2>>(setup.config, std::move(setup.particles));
-    auto probes = std::make_unique<probes::ProbeSet<2>>(setup.config);
-    io::RunFiles<2> files(result_path, meta);
-    std::vector<std::string> notes;
-    if (resuming) {
-      try {
-        io::restore_checkpoint(files.checkpoint_path(), meta, *sim, *probes);
-        char t[32];
-        std::snprintf(t, sizeof t, "%.6g", sim->time());
-        notes.push_back(std::string("resumed from the checkpoint at t = ") + t + " s");
-      } catch (const std::exception& e) {
-        notes.push_back(std::string("checkpoint unusable (") + e.what() + "); starting from t = 0");
-        if (!set_up(true)) return outcome;  // settled this time, if a slide asks
-        sim = std::make_unique<sim::Simulation<2>>(setup.config, std::move(setup.particles));
-        probes = std::make_unique<probes::ProbeSet<2>>(setup.config);
-      }
-    }
-    if (const auto& settled = setup.config.settled) notes.insert(notes.begin(), sim::settling_message(*settled));
-    JobObserver observer(launch, sink, *sim, threshold);
-    for (const auto& note : notes) observer.warn(note);
-    sink.on_gauges(launch.job_id, probes->series(), true);
-
-    run::LoopOptions options;
-    options.progress_interval = launch.progress_interval;
-    const auto ran = run::loop(*sim, *probes, &files, observer, options);
+    run::Run job(std::move(request), observer);
+    const auto ran = job.advance();
     observer.publish_summary();
     if (ran.status == sim::RunStatus::Failed) {
       outcome.error = ran.diagnostic->message();
@@ -199,17 +172,20 @@ JobOutcome run_job(const JobLaunch& launch, JobSink& sink) {
       return outcome;
     }
     fault_point("result.before_write");
-    files.write_result(*sim, *probes, ran, threshold);
-    outcome.result_path = files.result_path();
-    outcome.result_sha256 = sha256_file_hex(files.result_path(), outcome.result_bytes);
+    job.write_result(ran);
+    outcome.result_path = job.result_path();
+    outcome.result_sha256 = sha256_file_hex(job.result_path(), outcome.result_bytes);
     outcome.end = ran.status == sim::RunStatus::Completed ? RunEnd::Succeeded : RunEnd::Cancelled;
     fault_point("result.written");
+  } catch (const run::NotStarted& e) {
+    return not_started(launch, e);
   } catch (const std::exception& e) {
     // HDF5 and file-system failures (disk full, unwritable directory) end this job only. Its
     // files cannot be served (FAILED has no result) and would keep the disk full for the next.
     const int saved_errno = errno;
     outcome = JobOutcome{};
     outcome.error = write_failure(launch.job_dir, e.what(), saved_errno);
+    std::error_code ec;
     std::filesystem::remove_all(launch.job_dir, ec);
   }
   return outcome;

@@ -1,7 +1,7 @@
 #pragma once
-// Runs one job attempt on the calling thread: scenario → solver setup → the solver's run
-// loop, with the job's files under its directory, resuming from the job's checkpoint when
-// one exists. Progress, gauge samples and warnings go to a JobSink; a RunControl stops it.
+// Runs one job attempt on the calling thread through the solver's run layer (run/run.hpp),
+// with the job's files under its directory, resuming from the job's checkpoint when one
+// exists. Progress, gauge samples and warnings go to a JobSink; a RunControl stops it.
 // Executor-agnostic: the local executor calls it on a worker thread; a cluster executor
 // would run the same scenario through landslide-solve instead.
 #include <atomic>

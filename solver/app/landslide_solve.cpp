@@ -15,23 +15,21 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
-#include "io/run_files.hpp"
+#include "run/run.hpp"
 #include "run_report.hpp"
 #include "scenefile/report_text.hpp"
-#include "scenefile/run_metadata.hpp"
+#include "scenefile/scenario_record.hpp"
 #include "scenefile/scene_file.hpp"
 #include "scenefile/translate.hpp"
-#include "run/loop.hpp"
-#include "sim/initial_settling.hpp"
-#include "sim/setup.hpp"
 
 namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
-class TerminalObserver final : public landslide::run::Observer<2> {
+class TerminalObserver final : public landslide::run::Listener {
  public:
   explicit TerminalObserver(bool bar) : bar_(bar) {}
   // The run's progress, and the settling pre-phase's before it (its line ends when it is done).
@@ -51,6 +49,7 @@ class TerminalObserver final : public landslide::run::Observer<2> {
       std::fprintf(stderr, "%slandslide-solve: warning: %s\n", bar_ ? "\n" : "", inside->c_str());
     }
   }
+  void on_note(const std::string& note) override { std::fprintf(stderr, "landslide-solve: %s\n", note.c_str()); }
   bool should_stop() override { return g_stop.load(); }
   void finish() const {
     if (bar_) std::fprintf(stderr, "\n");
@@ -74,95 +73,68 @@ int validate_only(const std::string& scene_path, const std::vector<std::string>&
   return report.valid() ? 0 : 2;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"landslide-solve: validate and run a landslide-wave scene"};
+struct RunArgs {
   std::string scene_path, out_path, summary_path, resume_path;
-  bool validate = false, json = false, quiet = false;
-  int threads = 0;
   std::vector<std::string> overrides;
   landslide::scene::Limits limits;
-  app.add_option("scene", scene_path, "scene file (YAML)")->required();
-  app.add_flag("--validate", validate, "check the scene and print the report with the cost estimate");
-  app.add_flag("--json", json, "with --validate: print the report as JSON (landslide.v1.ValidationReport)");
-  app.add_option("--set", overrides, "override a field first, e.g. resolution.dx=0.005")->type_name("FIELD=VALUE");
-  app.add_option("--max-particles", limits.max_particles, "particle limit")->capture_default_str();
-  app.add_option("--out", out_path, "result file (HDF5) to write");
-  app.add_option("--threads", threads, "worker threads (default: the scene's, else all cores)")->check(CLI::Range(0, 1024));
-  app.add_option("--summary-json", summary_path, "write the run summary as JSON to this file");
-  app.add_option("--resume", resume_path,
-                 "continue from this checkpoint (RESULT.h5.checkpoint.h5); the scene may differ from its own in "
-                 "run.end_time, output_interval, checkpoint_interval and threads only");
-  app.add_flag("-q,--quiet", quiet, "no progress bar");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 64;
-  }
-  if (validate) return validate_only(scene_path, overrides, json, limits);
-  if (out_path.empty()) {
-    std::cerr << "landslide-solve: give --out RESULT.h5 to run, or --validate to check the scene\n";
-    return 64;
-  }
+  int threads = 0;
+  bool quiet = false;
+};
 
-  const auto loaded = landslide::scenefile::load_scene_file(scene_path, overrides);
-  const auto report = loaded.ok() ? landslide::scenefile::validate_scenario(loaded.scenario, limits)
+// The exit status and message of a run that did not start.
+int not_started(const landslide::run::NotStarted& e, const std::string& scene_path) {
+  using Why = landslide::run::NotStarted::Why;
+  switch (e.why) {
+    case Why::Stopped:
+      std::cerr << "\nlandslide-solve: " << e.what() << "; nothing written\n";
+      return 130;
+    case Why::Unrunnable:
+      std::cerr << "landslide-solve: " << scene_path << ": " << e.what() << "\n";
+      return 2;
+    case Why::Unresumable:
+      std::cerr << "landslide-solve: cannot resume: " << e.what() << "\n";
+      return 2;
+    case Why::NoDirectory:
+      break;
+  }
+  std::cerr << "landslide-solve: " << e.what() << "\n";
+  return 2;
+}
+
+int run_scene(const RunArgs& args) {
+  const auto loaded = landslide::scenefile::load_scene_file(args.scene_path, args.overrides);
+  const auto report = loaded.ok() ? landslide::scenefile::validate_scenario(loaded.scenario, args.limits)
                                   : landslide::scenefile::report_from_parse_issues(loaded.issues);
   if (!report.valid()) {
-    std::cerr << landslide::scenefile::format_report(report, scene_path, loaded.scenario.name());
+    std::cerr << landslide::scenefile::format_report(report, args.scene_path, loaded.scenario.name());
     return 2;
   }
-  const auto scene = landslide::scenefile::to_scene(loaded.scenario);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  TerminalObserver observer(!quiet && isatty(STDERR_FILENO));
-  landslide::sim::SettlingWatch watch;
-  watch.should_stop = [] { return g_stop.load(); };
-  watch.progress = [&observer](const landslide::sim::Progress& p) { observer.on_progress(p); };
-  landslide::sim::Setup2 setup;
-  for (std::size_t i = 0; i < scene.slides.size() && resume_path.empty(); ++i) {
-    if (landslide::scene::settles_initial_stress(scene.slides[i])) {
+  landslide::run::Request request;
+  request.scene = landslide::scenefile::to_scene(loaded.scenario);
+  request.scenario = landslide::scenefile::scenario_record(loaded.scenario);
+  request.result_path = args.out_path;
+  if (args.threads > 0) request.threads = args.threads;
+  if (!args.resume_path.empty()) {
+    request.start = landslide::run::Start::Checkpoint;
+    request.checkpoint = args.resume_path;
+  }
+  for (std::size_t i = 0; i < request.scene.slides.size() && args.resume_path.empty(); ++i) {
+    if (landslide::scene::settles_initial_stress(request.scene.slides[i])) {
       std::cerr << "landslide-solve: settling the initial stress of slides[" << i << "] before the run\n";
     }
   }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  TerminalObserver observer(!args.quiet && isatty(STDERR_FILENO));
+  std::optional<landslide::run::Run> run;
   try {
-    // A resumed run takes the settled stress from its checkpoint.
-    setup = landslide::sim::setup_2d(scene, threads, resume_path.empty(), watch);
-  } catch (const landslide::sim::SetupStopped& e) {
-    std::cerr << "\nlandslide-solve: " << e.what() << "; nothing written\n";
-    return 130;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "landslide-solve: " << scene_path << ": " << e.what() << "\n";
-    return 2;
+    run.emplace(std::move(request), observer);
+  } catch (const landslide::run::NotStarted& e) {
+    return not_started(e, args.scene_path);
   }
-  if (const auto& settled = setup.config.settled) {
-    std::cerr << "landslide-solve: " << landslide::sim::settling_message(*settled) << "\n";
-  }
-
-  const auto meta = landslide::scenefile::run_metadata(loaded.scenario, scene, setup.config);
-
-  landslide::sim::Simulation<2> sim(setup.config, std::move(setup.particles));
-  landslide::probes::ProbeSet<2> probes(setup.config);
-  landslide::io::RunFiles<2> files(out_path, meta);
-  if (!resume_path.empty()) {
-    try {
-      landslide::io::restore_checkpoint(resume_path, meta, sim, probes);
-    } catch (const std::exception& e) {
-      std::cerr << "landslide-solve: cannot resume: " << e.what() << "\n";
-      return 2;
-    }
-    if (sim.time() >= setup.config.end_time) {
-      std::cerr << "landslide-solve: cannot resume: run.end_time (" << setup.config.end_time
-                << " s) is not after the checkpoint's time (" << sim.time() << " s)\n";
-      return 2;
-    }
-  }
-
   landslide::sim::RunOutcome outcome;
   try {
-    outcome = landslide::run::loop(sim, probes, &files, observer);
+    outcome = run->advance();
   } catch (const std::exception& e) {
     observer.finish();
     std::cerr << "landslide-solve: " << e.what() << "\n";
@@ -173,12 +145,46 @@ int main(int argc, char** argv) {
     std::cerr << "landslide-solve: run failed: " << outcome.diagnostic->message() << "\n";
     return 1;
   }
-  const double threshold = landslide::probes::arrival_threshold(setup.config.dx);
-  files.write_result(sim, probes, outcome, threshold);
-  const std::string summary = landslide::app::summary_json(sim, probes, outcome, threshold, out_path);
-  if (!summary_path.empty()) {
-    std::ofstream(summary_path) << summary << "\n";
+  run->write_result(outcome);
+  const double threshold = run->arrival_threshold();
+  const std::string summary =
+      landslide::app::summary_json(run->simulation(), run->probes(), outcome, threshold, args.out_path);
+  if (!args.summary_path.empty()) {
+    std::ofstream(args.summary_path) << summary << "\n";
   }
-  std::cout << landslide::app::summary_text(sim, probes, outcome, threshold, out_path);
+  std::cout << landslide::app::summary_text(run->simulation(), run->probes(), outcome, threshold, args.out_path);
   return outcome.status == landslide::sim::RunStatus::Stopped ? 130 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"landslide-solve: validate and run a landslide-wave scene"};
+  RunArgs args;
+  bool validate = false, json = false;
+  app.add_option("scene", args.scene_path, "scene file (YAML)")->required();
+  app.add_flag("--validate", validate, "check the scene and print the report with the cost estimate");
+  app.add_flag("--json", json, "with --validate: print the report as JSON (landslide.v1.ValidationReport)");
+  app.add_option("--set", args.overrides, "override a field first, e.g. resolution.dx=0.005")->type_name("FIELD=VALUE");
+  app.add_option("--max-particles", args.limits.max_particles, "particle limit")->capture_default_str();
+  app.add_option("--out", args.out_path, "result file (HDF5) to write");
+  app.add_option("--threads", args.threads, "worker threads (default: the scene's, else all cores)")
+      ->check(CLI::Range(0, 1024));
+  app.add_option("--summary-json", args.summary_path, "write the run summary as JSON to this file");
+  app.add_option("--resume", args.resume_path,
+                 "continue from this checkpoint (RESULT.h5.checkpoint.h5); the scene may differ from its own in "
+                 "run.end_time, output_interval, checkpoint_interval and threads only");
+  app.add_flag("-q,--quiet", args.quiet, "no progress bar");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 64;
+  }
+  if (validate) return validate_only(args.scene_path, args.overrides, json, args.limits);
+  if (args.out_path.empty()) {
+    std::cerr << "landslide-solve: give --out RESULT.h5 to run, or --validate to check the scene\n";
+    return 64;
+  }
+  return run_scene(args);
 }

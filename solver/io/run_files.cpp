@@ -140,8 +140,10 @@ void RunFiles<D>::checkpoint(const sim::Simulation<D>& sim, const probes::ProbeS
   {
     H5Handle file = create_file(path + ".tmp");
     set_attr(file.get(), "format", std::string("landslide-checkpoint/1"));
-    set_attr(file.get(), "scenario_hash", scenario_hash(meta_.scenario_json));
-    if (!meta_.resume_json.empty()) set_attr(file.get(), "resume_hash", scenario_hash(meta_.resume_json));
+    set_attr(file.get(), "scenario_hash", scenario_hash(meta_.scenario.json));
+    if (!meta_.scenario.resume_json.empty()) {
+      set_attr(file.get(), "resume_hash", scenario_hash(meta_.scenario.resume_json));
+    }
     set_attr(file.get(), "time", sim.time());
     set_attr(file.get(), "dt", sim.dt());
     set_attr(file.get(), "step", static_cast<std::int64_t>(sim.step_count()));
@@ -180,9 +182,9 @@ void restore_checkpoint(const std::string& path, const RunMetadata& meta, sim::S
     throw std::runtime_error(path + " is not a landslide checkpoint");
   }
   // Checkpoints from before resume_hash existed hold only the whole scenario's hash.
-  const bool same = get_attr_str(file.get(), "scenario_hash") == scenario_hash(meta.scenario_json);
-  const bool resumable = !meta.resume_json.empty() && has_attr(file.get(), "resume_hash") &&
-                         get_attr_str(file.get(), "resume_hash") == scenario_hash(meta.resume_json);
+  const bool same = get_attr_str(file.get(), "scenario_hash") == scenario_hash(meta.scenario.json);
+  const bool resumable = !meta.scenario.resume_json.empty() && has_attr(file.get(), "resume_hash") &&
+                         get_attr_str(file.get(), "resume_hash") == scenario_hash(meta.scenario.resume_json);
   if (!same && !resumable) {
     throw std::runtime_error(path +
                              " was written for a different scenario (only run.end_time, run.output_interval, "
@@ -223,8 +225,8 @@ void RunFiles<D>::write_result(const sim::Simulation<D>& sim, const probes::Prob
     const auto& c = sim.config();
     set_attr(f, "format_version", std::string("landslide-result/1"));
     set_attr(f, "solver_version", meta_.solver_version);
-    set_attr(f, "scenario", meta_.scenario_json);
-    set_attr(f, "scenario_name", meta_.scenario_name);
+    set_attr(f, "scenario", meta_.scenario.json);
+    set_attr(f, "scenario_name", meta_.scenario.name);
     set_attr(f, "created", now_iso8601());
     set_attr(f, "status", std::string(outcome.status == sim::RunStatus::Completed ? "completed" : "stopped"));
     set_attr(f, "wall_seconds", outcome.wall_seconds);

@@ -16,14 +16,19 @@
 
 namespace landslide::io {
 
-struct RunMetadata {
-  std::string scenario_json;   // the scenario as submitted (protobuf JSON)
+// The scenario as the files of its run record it.
+struct ScenarioRecord {
+  std::string json;  // as submitted (protobuf JSON)
   // The scenario less what a resumed run may change: run.end_time, output_interval,
   // checkpoint_interval and threads. A checkpoint resumes under a scenario that differs from
   // its own only there: to run on past the end, or to take snapshots more often from the
   // checkpoint while tracing a failure. Empty: only the same scenario resumes.
   std::string resume_json;
-  std::string scenario_name;
+  std::string name;
+};
+
+struct RunMetadata {
+  ScenarioRecord scenario;
   std::string solver_version;
   std::vector<std::string> physics;  // the active terms (PhysicsPlan::describe)
   std::string kernel, integrator;
@@ -35,6 +40,7 @@ class RunFiles final : public Writer<D> {
   RunFiles(std::string result_path, RunMetadata meta);
 
   const std::string& result_path() const { return result_; }
+  const RunMetadata& metadata() const { return meta_; }
   std::string checkpoint_path() const { return checkpoint_path_for(result_); }
   // Where the checkpoint of a run writing `result_path` lives (whether one is there to resume).
   static std::string checkpoint_path_for(const std::string& result_path) { return result_path + ".checkpoint.h5"; }
@@ -63,7 +69,7 @@ class RunFiles final : public Writer<D> {
 };
 
 // Restores a simulation and its probes from a checkpoint written for the same scenario, or for
-// one that differs only in what RunMetadata::resume_json leaves out. Throws std::runtime_error
+// one that differs only in what ScenarioRecord::resume_json leaves out. Throws std::runtime_error
 // when the file does not match (other scenario, other size).
 template <int D>
 void restore_checkpoint(const std::string& path, const RunMetadata& meta, sim::Simulation<D>& sim,

@@ -10,8 +10,9 @@
 
 #include "io/hdf5.hpp"
 #include "io/run_files.hpp"
+#include "run/run.hpp"
 #include "scene/particle_layout.hpp"
-#include "scenefile/run_metadata.hpp"
+#include "scenefile/scenario_record.hpp"
 #include "scenefile/scene_file.hpp"
 #include "scene_run.hpp"
 
@@ -55,8 +56,8 @@ fs::path temp_dir(const std::string& name) {
 
 io::RunMetadata metadata() {
   io::RunMetadata m;
-  m.scenario_json = "{\"name\":\"test\"}";
-  m.scenario_name = "test";
+  m.scenario.json = "{\"name\":\"test\"}";
+  m.scenario.name = "test";
   m.solver_version = "test";
   return m;
 }
@@ -172,7 +173,7 @@ TEST(Checkpoint, RefusesAnotherScenario) {
   io::RunFiles<2> files((dir / "r.h5").string(), metadata());
   files.checkpoint(*r.sim, *r.probes);
   io::RunMetadata other = metadata();
-  other.scenario_json = "{\"name\":\"other\"}";
+  other.scenario.json = "{\"name\":\"other\"}";
   EXPECT_THROW(io::restore_checkpoint(files.checkpoint_path(), other, *r.sim, *r.probes), std::runtime_error);
   fs::remove_all(dir);
 }
@@ -180,7 +181,8 @@ TEST(Checkpoint, RefusesAnotherScenario) {
 // The metadata the solver and the daemon write for a bundled scene with these overrides.
 io::RunMetadata scene_metadata(const std::string& scene, const std::vector<std::string>& overrides, const SceneRun& r) {
   const auto loaded = scenefile::load_scene_file(source_path(scene), overrides);
-  return scenefile::run_metadata(loaded.scenario, scenefile::to_scene(loaded.scenario), r.config);
+  return run::run_metadata(scenefile::scenario_record(loaded.scenario), scenefile::to_scene(loaded.scenario),
+                           r.config);
 }
 
 // A checkpoint resumes under a scenario that differs from its own only in the run's end time
@@ -365,7 +367,7 @@ TEST(ResultFiles, LayoutReadableAsDocumented) {
 
   auto f = io::open_file_read(files.result_path());
   EXPECT_EQ(io::get_attr_str(f.get(), "format_version"), "landslide-result/1");
-  EXPECT_EQ(io::get_attr_str(f.get(), "scenario"), metadata().scenario_json);
+  EXPECT_EQ(io::get_attr_str(f.get(), "scenario"), metadata().scenario.json);
   EXPECT_TRUE(io::exists(f.get(), "probes/front/t"));
   EXPECT_TRUE(io::exists(f.get(), "probes/front/value"));
   EXPECT_EQ(io::dataset_rows(f.get(), "probes/energy/value"), io::dataset_rows(f.get(), "probes/energy/t"));
