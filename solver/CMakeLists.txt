@@ -7,6 +7,7 @@ add_library(landslide_solver STATIC
   geometry/polygon.cpp
   geometry/spatial_index.cpp
   io/hdf5.cpp
+  io/result_reader.cpp
   io/run_files.cpp
   probes/probe_set.cpp
   run/loop.cpp

@@ -10,6 +10,7 @@ add_executable(landslide_unit_tests
   unit/particle_store_test.cpp
   unit/printable_test.cpp
   unit/prescribed_motion_test.cpp
+  unit/result_reader_test.cpp
   unit/rigid_body_contact_test.cpp
   unit/scene_file_test.cpp
   unit/seepage_coupling_test.cpp

@@ -1,7 +1,7 @@
 // JobManager's streams: WatchJob's events and StreamGauges' samples, live from the job's
 // logs while it runs, from the job store and its result file once it has ended.
 
-#include "io/hdf5.hpp"
+#include "io/result_reader.hpp"
 #include "jobs/job_manager.hpp"
 #include "jobs/job_messages.hpp"
 #include "scenefile/printable.hpp"
@@ -27,17 +27,16 @@ std::vector<probes::Series> JobManager::stored_gauges(const JobRecord& r) {
   if (r.result_path.empty()) return series;
   const std::string path = checked_result(r).path;
   try {
-    auto file = io::open_file_read(path);
+    const io::ResultReader file(path);
     for (auto& s : series) {
-      const std::string group = "gauges/" + s.name;
-      if (!io::exists(file.get(), group)) continue;
-      s.t = io::read_f64(file.get(), group + "/t");
-      s.values = io::read_f64(file.get(), group + "/eta");
-      s.values.resize(s.t.size());
+      if (!file.has(io::SeriesKind::Gauge, s.name)) continue;
+      auto stored = file.series(io::SeriesKind::Gauge, s.name);
+      s.t = std::move(stored.t);
+      s.values = std::move(stored.values);
     }
-  } catch (const std::runtime_error& e) {
-    throw ApiError(ErrorCode::DataLoss, "job " + r.id + ": its result file " + path + " cannot be read (" + e.what() +
-                                            ")");
+  } catch (const io::ResultError& e) {
+    throw ApiError(ErrorCode::DataLoss, "job " + r.id + ": its result file " + path + " cannot be read (" +
+                                            e.detail() + ")");
   }
   return series;
 }

@@ -8,10 +8,12 @@
 #include <stdexcept>
 
 #include "io/hdf5.hpp"
+#include "io/result_layout.hpp"
 
 namespace landslide::io {
 
 namespace fs = std::filesystem;
+namespace layout = result_layout;
 using sph::Field;
 
 namespace {
@@ -31,7 +33,7 @@ std::string scenario_hash(const std::string& json) { return std::to_string(std::
 
 std::string join(const std::vector<std::string>& items) {
   std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : "; ") + s;
+  for (const auto& s : items) out += (out.empty() ? "" : layout::kListSeparator) + s;
   return out;
 }
 
@@ -70,9 +72,9 @@ void RunFiles<D>::snapshot(const sim::Simulation<D>& sim, int index) {
   const std::size_t n = store.size();
   {
     H5Handle file = create_file(path + ".tmp");
-    set_attr(file.get(), "time", sim.time());
-    set_attr(file.get(), "step", static_cast<std::int64_t>(sim.step_count()));
-    H5Handle g = create_group(file.get(), "particles");
+    set_attr(file.get(), layout::kAttrTime, sim.time());
+    set_attr(file.get(), layout::kAttrStep, static_cast<std::int64_t>(sim.step_count()));
+    H5Handle g = create_group(file.get(), layout::kGroupParticles);
     for (const sph::FieldSpec& s : sph::kFieldTable) {
       if (!s.output || !store.has(s.field)) continue;
       const std::string field(s.name);
@@ -109,7 +111,7 @@ void RunFiles<D>::write_xdmf() const {
       << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
       << "    <Geometry GeometryType=\"XYZ\">\n"
       << "     <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file
-      << ":/particles/position</DataItem>\n    </Geometry>\n";
+      << ":/" << layout::kGroupParticles << "/position</DataItem>\n    </Geometry>\n";
     for (const sph::FieldSpec& f : sph::kFieldTable) {
       if (!f.output || f.field == Field::Position || (f.group == sph::FieldGroup::Soil && !soil)) continue;
       const bool vector = f.components == 0;
@@ -123,7 +125,8 @@ void RunFiles<D>::write_xdmf() const {
       x << "    <Attribute Name=\"" << f.name << "\" AttributeType=\""
         << (vector ? "Vector" : (matrix ? "Matrix" : "Scalar")) << "\" Center=\"Node\">\n     <DataItem Dimensions=\"" << n
         << dims << "\" NumberType=\""
-        << number << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << s.file << ":/particles/" << f.name
+        << number << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << s.file << ":/" << layout::kGroupParticles
+        << "/" << f.name
         << "</DataItem>\n    </Attribute>\n";
     }
     x << "   </Grid>\n";
@@ -223,53 +226,56 @@ void RunFiles<D>::write_result(const sim::Simulation<D>& sim, const probes::Prob
     H5Handle file = create_file(tmp);
     const hid_t f = file.get();
     const auto& c = sim.config();
-    set_attr(f, "format_version", std::string("landslide-result/1"));
-    set_attr(f, "solver_version", meta_.solver_version);
-    set_attr(f, "scenario", meta_.scenario.json);
-    set_attr(f, "scenario_name", meta_.scenario.name);
-    set_attr(f, "created", now_iso8601());
-    set_attr(f, "status", std::string(outcome.status == sim::RunStatus::Completed ? "completed" : "stopped"));
-    set_attr(f, "wall_seconds", outcome.wall_seconds);
-    set_attr(f, "steps", static_cast<std::int64_t>(sim.step_count()));
-    set_attr(f, "simulated_time", sim.time());
-    set_attr(f, "particles", static_cast<std::int64_t>(sim.size()));
-    set_attr(f, "water_particles", static_cast<std::int64_t>(sim.fluid_count()));
-    set_attr(f, "lost_particles", static_cast<std::int64_t>(sim.lost_count()));
-    set_attr(f, "water_drained", sim.drained_count());
-    set_attr(f, "particle_steps_per_second", outcome.particle_steps_per_second);
-    set_attr(f, "physics", join(meta_.physics));
-    set_attr(f, "kernel", meta_.kernel);
-    set_attr(f, "integrator", meta_.integrator);
-    set_attr(f, "dx", c.dx);
-    set_attr(f, "smoothing_length", c.h);
-    set_attr(f, "sound_speed", c.water.c0);
-    set_attr(f, "still_water_level", c.still_water_level);
+    set_attr(f, layout::kAttrFormatVersion, std::string(layout::kResultFormat));
+    set_attr(f, layout::kAttrSolverVersion, meta_.solver_version);
+    set_attr(f, layout::kAttrScenario, meta_.scenario.json);
+    set_attr(f, layout::kAttrScenarioName, meta_.scenario.name);
+    set_attr(f, layout::kAttrCreated, now_iso8601());
+    const bool completed = outcome.status == sim::RunStatus::Completed;
+    set_attr(f, layout::kAttrStatus, std::string(completed ? layout::kStatusCompleted : layout::kStatusStopped));
+    set_attr(f, layout::kAttrWallSeconds, outcome.wall_seconds);
+    set_attr(f, layout::kAttrSteps, static_cast<std::int64_t>(sim.step_count()));
+    set_attr(f, layout::kAttrSimulatedTime, sim.time());
+    set_attr(f, layout::kAttrParticles, static_cast<std::int64_t>(sim.size()));
+    set_attr(f, layout::kAttrWaterParticles, static_cast<std::int64_t>(sim.fluid_count()));
+    set_attr(f, layout::kAttrLostParticles, static_cast<std::int64_t>(sim.lost_count()));
+    set_attr(f, layout::kAttrWaterDrained, sim.drained_count());
+    set_attr(f, layout::kAttrParticleStepsPerSecond, outcome.particle_steps_per_second);
+    set_attr(f, layout::kAttrPhysics, join(meta_.physics));
+    set_attr(f, layout::kAttrKernel, meta_.kernel);
+    set_attr(f, layout::kAttrIntegrator, meta_.integrator);
+    set_attr(f, layout::kAttrDx, c.dx);
+    set_attr(f, layout::kAttrSmoothingLength, c.h);
+    set_attr(f, layout::kAttrSoundSpeed, c.water.c0);
+    set_attr(f, layout::kAttrStillWaterLevel, c.still_water_level);
 
-    H5Handle gauges = create_group(f, "gauges");
-    H5Handle probe_group = create_group(f, "probes");
+    H5Handle gauges = create_group(f, layout::kGroupGauges);
+    H5Handle probe_group = create_group(f, layout::kGroupProbes);
     for (const auto& s : probes.series()) {
       H5Handle g = create_group(s.gauge ? gauges.get() : probe_group.get(), s.name);
-      write_f64(g.get(), "t", s.t.data(), s.t.size());
+      write_f64(g.get(), layout::kDatasetTime, s.t.data(), s.t.size());
       if (s.gauge) {
-        write_f64(g.get(), "eta", s.values.data(), s.t.size());
-        set_attr(g.get(), "x", s.x);
+        write_f64(g.get(), layout::kDatasetEta, s.values.data(), s.t.size());
+        set_attr(g.get(), layout::kAttrX, s.x);
         const auto sum = probes::ProbeSet<D>::summarise(s, threshold);
-        set_attr(g.get(), "max_crest", sum.max_crest);
-        set_attr(g.get(), "sustained_crest", sum.sustained_crest);
-        set_attr(g.get(), "min_trough", sum.min_trough);
-        set_attr(g.get(), "arrival_time", sum.arrival_time);
-        set_attr(g.get(), "arrival_threshold", sum.threshold);
-        set_attr(g.get(), "units", std::string("m"));
+        set_attr(g.get(), layout::kAttrMaxCrest, sum.max_crest);
+        set_attr(g.get(), layout::kAttrSustainedCrest, sum.sustained_crest);
+        set_attr(g.get(), layout::kAttrMinTrough, sum.min_trough);
+        set_attr(g.get(), layout::kAttrArrivalTime, sum.arrival_time);
+        set_attr(g.get(), layout::kAttrArrivalThreshold, sum.threshold);
+        set_attr(g.get(), layout::kAttrUnits, std::string("m"));
       } else {
-        write_f64(g.get(), "value", s.values.data(), s.t.size(), s.columns > 1 ? static_cast<std::size_t>(s.columns) : 0);
-        set_attr(g.get(), "units", s.units);
-        set_attr(g.get(), "columns", join(s.column_names));
+        write_f64(g.get(), layout::kDatasetValue, s.values.data(), s.t.size(),
+                  s.columns > 1 ? static_cast<std::size_t>(s.columns) : 0);
+        set_attr(g.get(), layout::kAttrUnits, s.units);
+        set_attr(g.get(), layout::kAttrColumns, join(s.column_names));
       }
     }
-    H5Handle snaps = create_group(f, "snapshots");
+    H5Handle snaps = create_group(f, layout::kGroupSnapshots);
+    const std::string target = std::string("/") + layout::kGroupParticles;
     for (const auto& s : snapshots_) {
       const std::string link = std::to_string(s.index);
-      H5Lcreate_external(s.file.c_str(), "/particles", snaps.get(), link.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+      H5Lcreate_external(s.file.c_str(), target.c_str(), snaps.get(), link.c_str(), H5P_DEFAULT, H5P_DEFAULT);
     }
   }
   atomic_replace(tmp, result_);

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "io/hdf5.hpp"
+#include "io/result_reader.hpp"
 #include "io/run_files.hpp"
 #include "run/run.hpp"
 #include "scene/particle_layout.hpp"
@@ -378,6 +379,36 @@ TEST(ResultFiles, LayoutReadableAsDocumented) {
   EXPECT_EQ(io::dataset_rows(f.get(), "snapshots/0/position"), r.sim->size());
   EXPECT_TRUE(fs::exists(dir / "r.xdmf"));
   EXPECT_FALSE(fs::exists(dir / "r.h5.tmp"));
+  fs::remove_all(dir);
+}
+
+// The daemon reads a finished job's series back through io::ResultReader: every gauge and probe
+// comes back as the run held it, a probe's columns included.
+TEST(ResultFiles, TheReaderReadsWhatTheWriterWrote) {
+  const fs::path dir = temp_dir("reader");
+  auto r = prepare_scene("scenes/fast_slide_subaerial.yaml",
+                         {"resolution.dx=0.04", "run.end_time=0.05", "run.output_interval=0"}, 2);
+  io::RunFiles<2> files((dir / "r.h5").string(), metadata());
+  run::Observer<2> quiet;
+  files.write_result(*r.sim, *r.probes, run::loop(*r.sim, *r.probes, &files, quiet), 0.001);
+
+  const io::ResultReader reader(files.result_path());
+  int gauges = 0, multi_column = 0;
+  for (const auto& s : r.probes->series()) {
+    const auto kind = s.gauge ? io::SeriesKind::Gauge : io::SeriesKind::Probe;
+    ASSERT_TRUE(reader.has(kind, s.name)) << s.name;
+    EXPECT_FALSE(reader.has(s.gauge ? io::SeriesKind::Probe : io::SeriesKind::Gauge, s.name)) << s.name;
+    const auto stored = reader.series(kind, s.name);
+    ASSERT_FALSE(s.t.empty()) << s.name;
+    EXPECT_EQ(stored.t, s.t) << s.name;
+    EXPECT_EQ(stored.values, s.values) << s.name;
+    EXPECT_EQ(stored.columns, static_cast<std::size_t>(s.columns)) << s.name;
+    gauges += s.gauge;
+    multi_column += s.columns > 1;
+  }
+  EXPECT_EQ(gauges, 4);
+  EXPECT_GE(multi_column, 1);
+  EXPECT_FALSE(reader.has(io::SeriesKind::Gauge, "no_such_gauge"));
   fs::remove_all(dir);
 }
 
