@@ -8,18 +8,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from . import result_layout as L  # noqa: E402
+
 
 def read_result(path):
     """Returns {"attrs": {...}, "gauges": {name: (t, eta, attrs)}, "probes": {name: (t, value, attrs)}}."""
     out = {"attrs": {}, "gauges": {}, "probes": {}}
     with h5py.File(path, "r") as f:
         out["attrs"] = dict(f.attrs)
-        for kind in ("gauges", "probes"):
-            if kind not in f:
+        for kind, group, values in (("gauges", L.GROUP_GAUGES, L.DATASET_ETA),
+                                    ("probes", L.GROUP_PROBES, L.DATASET_VALUE)):
+            if group not in f:
                 continue
-            for name, g in f[kind].items():
-                data = g["eta"][:] if kind == "gauges" else g["value"][:]
-                out[kind][name] = (g["t"][:], data, dict(g.attrs))
+            for name, g in f[group].items():
+                out[kind][name] = (g[L.DATASET_TIME][:], g[values][:], dict(g.attrs))
     return out
 
 
@@ -27,9 +29,9 @@ def probe_line(name, t, values, attrs):
     """One line for a probe of a result file: its sample count and last reading, each column with
     its name and unit when it has several ("front_x 0.44 m, front_speed 0 m/s")."""
     if np.ndim(values) == 1:
-        last = f"{values[-1]:.5g} {attrs.get('units', '')}".rstrip()
+        last = f"{values[-1]:.5g} {attrs.get(L.ATTR_UNITS, '')}".rstrip()
     else:
-        columns, units = attrs.get("columns", "").split("; "), attrs.get("units", "").split(", ")
+        columns, units = attrs.get(L.ATTR_COLUMNS, "").split(L.LIST_SEPARATOR), attrs.get(L.ATTR_UNITS, "").split(", ")
         last = ", ".join(f"{columns[c] if c < len(columns) else c} {values[-1, c]:.5g} "
                          f"{units[c] if len(units) == values.shape[1] else units[0]}".rstrip()
                          for c in range(values.shape[1]))
@@ -50,7 +52,7 @@ def plot_result(path, png, reference=None):
     for ax, (kind, name, t, values, attrs) in zip(axes[:, 0], series):
         values = np.asarray(values)
         if values.ndim == 2:
-            columns = attrs.get("columns", "").split("; ")
+            columns = attrs.get(L.ATTR_COLUMNS, "").split(L.LIST_SEPARATOR)
             for c in range(values.shape[1]):
                 ax.plot(t, values[:, c], label=columns[c] if c < len(columns) else str(c))
             ax.legend(fontsize=8)
@@ -60,13 +62,14 @@ def plot_result(path, png, reference=None):
             rt, rv, label = reference[name]
             ax.plot(rt, rv, "o", ms=4, label=label)
             ax.legend(fontsize=8)
-        unit = attrs.get("units", "")
+        unit = attrs.get(L.ATTR_UNITS, "")
         ax.set_ylabel(("η" if kind == "gauge" else name) + (f" ({unit})" if unit else ""))
-        ax.set_title(f"{kind} {name}" + (f" at x = {attrs['x']:.3g} m" if "x" in attrs else ""), fontsize=9)
+        ax.set_title(f"{kind} {name}" + (f" at x = {attrs[L.ATTR_X]:.3g} m" if L.ATTR_X in attrs else ""), fontsize=9)
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t (s)")
-    title = r["attrs"].get("scenario_name", "")
-    fig.suptitle(f"{title}: {r['attrs'].get('status', '')}, {r['attrs'].get('particles', '')} particles")
+    a = r["attrs"]
+    fig.suptitle(f"{a.get(L.ATTR_SCENARIO_NAME, '')}: {a.get(L.ATTR_STATUS, '')}, "
+                 f"{a.get(L.ATTR_PARTICLES, '')} particles")
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     plt.close(fig)
@@ -98,12 +101,12 @@ def _summarise(t, eta, threshold):
     departure of η from its first finite value by more than `threshold`; −1 when there is none)."""
     finite = np.isfinite(eta)
     if not finite.any():
-        return {"max_crest": float("nan"), "sustained_crest": float("nan"), "min_trough": float("nan"),
-                "arrival_time": -1.0}
+        return {L.ATTR_MAX_CREST: float("nan"), L.ATTR_SUSTAINED_CREST: float("nan"), L.ATTR_MIN_TROUGH: float("nan"),
+                L.ATTR_ARRIVAL_TIME: -1.0}
     e = eta[finite]
     moved = np.nonzero(np.abs(e - e[0]) > threshold)[0]
-    return {"max_crest": float(e.max()), "sustained_crest": sustained_crest(t, eta), "min_trough": float(e.min()),
-            "arrival_time": float(t[finite][moved[0]]) if moved.size else -1.0}
+    return {L.ATTR_MAX_CREST: float(e.max()), L.ATTR_SUSTAINED_CREST: sustained_crest(t, eta),
+            L.ATTR_MIN_TROUGH: float(e.min()), L.ATTR_ARRIVAL_TIME: float(t[finite][moved[0]]) if moved.size else -1.0}
 
 
 def _gauges_of_job(job, client):
@@ -116,9 +119,9 @@ def _gauges_of_job(job, client):
     xs = {g.name: g.x for g in j.scenario.gauges}
     out = {}
     for name, (t, eta) in client.gauges(j).items():
-        attrs = {"units": "m", **_summarise(t, eta, threshold)}
+        attrs = {L.ATTR_UNITS: "m", **_summarise(t, eta, threshold)}
         if name in xs:
-            attrs["x"] = xs[name]
+            attrs[L.ATTR_X] = xs[name]
         out[name] = (t, eta, attrs)
     from .client import state_name
     return out, "{} ({}): {}".format(j.name or j.id, j.id, state_name(j.state))
@@ -139,8 +142,8 @@ def plot_gauges(job_or_file, png, client=None, *, names=None, expected_crest=Non
     if is_file:
         r = read_result(job_or_file)
         gauges = r["gauges"]
-        title = "{}: {}".format(r["attrs"].get("scenario_name", os.path.basename(os.fspath(job_or_file))),
-                                r["attrs"].get("status", ""))
+        title = "{}: {}".format(r["attrs"].get(L.ATTR_SCENARIO_NAME, os.path.basename(os.fspath(job_or_file))),
+                                r["attrs"].get(L.ATTR_STATUS, ""))
     else:
         gauges, title = _gauges_of_job(job_or_file, client)
     if names is not None:
@@ -153,10 +156,10 @@ def plot_gauges(job_or_file, png, client=None, *, names=None, expected_crest=Non
     fig, axes = plt.subplots(len(gauges), 1, figsize=(8, 2.5 * len(gauges) + 0.5), squeeze=False, sharex=True)
     for ax, (name, (t, eta, attrs)) in zip(axes[:, 0], gauges.items()):
         ax.plot(t, eta, lw=1.2)
-        crest, arrival = attrs.get("max_crest"), attrs.get("arrival_time")
+        crest, arrival = attrs.get(L.ATTR_MAX_CREST), attrs.get(L.ATTR_ARRIVAL_TIME)
         parts = ["gauge " + name]
-        if "x" in attrs:
-            parts.append("x = {:.3g} m".format(attrs["x"]))
+        if L.ATTR_X in attrs:
+            parts.append("x = {:.3g} m".format(attrs[L.ATTR_X]))
         if crest is not None:
             parts.append("max crest {:+.4f} m".format(crest))
         if arrival is not None:
