@@ -15,11 +15,11 @@
 namespace landslide::server {
 namespace {
 
-v1::Summary summary_of(const probes::ProbeSet<2>& probes, double threshold) {
+v1::Summary summary_of(const run::ProbeSet& probes, double threshold) {
   v1::Summary summary;
   for (const auto& s : probes.series()) {
     if (!s.gauge) continue;
-    const auto g = probes::ProbeSet<2>::summarise(s, threshold);
+    const auto g = run::ProbeSet::summarise(s, threshold);
     auto* out = summary.add_gauges();
     out->set_gauge(s.name);
     out->set_max_crest(g.max_crest);
@@ -61,7 +61,7 @@ class JobObserver final : public run::Listener {
   JobObserver(const JobLaunch& launch, JobSink& sink) : launch_(launch), sink_(sink) {}
 
   void on_note(const std::string& note) override { warn(note); }
-  void on_start(const sim::Simulation<2>& sim, const probes::ProbeSet<2>& probes) override {
+  void on_start(const run::Simulation& sim, const run::ProbeSet& probes) override {
     sim_ = &sim;
     threshold_ = probes::arrival_threshold(sim.config().dx);
     sink_.on_gauges(launch_.job_id, probes.series(), true);
@@ -76,7 +76,7 @@ class JobObserver final : public run::Listener {
       warn(std::to_string(sim_->lost_count()) + " water particles have left over the top of the domain (splash)");
     }
   }
-  void on_samples(const probes::ProbeSet<2>& probes, int) override {
+  void on_samples(const run::ProbeSet& probes, int) override {
     probes_ = &probes;
     sink_.on_gauges(launch_.job_id, probes.series(), false);
     if (const auto inside = probes::water_in_slide_warning(probes, next_inside_warning_)) warn(*inside);
@@ -98,9 +98,9 @@ class JobObserver final : public run::Listener {
  private:
   const JobLaunch& launch_;
   JobSink& sink_;
-  const sim::Simulation<2>* sim_ = nullptr;  // from on_start
+  const run::Simulation* sim_ = nullptr;  // from on_start
   double threshold_ = 0.0;
-  const probes::ProbeSet<2>* probes_ = nullptr;  // from the first samples
+  const run::ProbeSet* probes_ = nullptr;  // from the first samples
   int progress_events_ = 0;
   std::int64_t next_lost_warning_ = 1;
   std::int64_t next_inside_warning_ = 1;

@@ -44,7 +44,7 @@ class TerminalObserver final : public landslide::run::Listener {
     if (p.settling && p.fraction >= 1.0) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
-  void on_samples(const landslide::probes::ProbeSet<2>& probes, int) override {
+  void on_samples(const landslide::run::ProbeSet& probes, int) override {
     if (const auto inside = landslide::probes::water_in_slide_warning(probes, next_inside_warning_)) {
       std::fprintf(stderr, "%slandslide-solve: warning: %s\n", bar_ ? "\n" : "", inside->c_str());
     }

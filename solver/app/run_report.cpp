@@ -35,7 +35,7 @@ ColumnStats column_stats(const probes::Series& s, int col) {
 
 }  // namespace
 
-std::string summary_json(const sim::Simulation<2>& sim, const probes::ProbeSet<2>& probes,
+std::string summary_json(const run::Simulation& sim, const run::ProbeSet& probes,
                          const sim::RunOutcome& outcome, double threshold, const std::string& result) {
   std::string o = "{";
   o += "\"result\":\"" + result + "\",\"status\":\"" + status_name(outcome.status) + "\"";
@@ -52,7 +52,7 @@ std::string summary_json(const sim::Simulation<2>& sim, const probes::ProbeSet<2
   bool first = true;
   for (const auto& s : probes.series()) {
     if (!s.gauge) continue;
-    const auto g = probes::ProbeSet<2>::summarise(s, threshold);
+    const auto g = run::ProbeSet::summarise(s, threshold);
     o += std::string(first ? "" : ",") + "\"" + s.name + "\":{\"x\":" + num(s.x) + ",\"max_crest\":" +
          num(g.max_crest) + ",\"sustained_crest\":" + num(g.sustained_crest) + ",\"min_trough\":" +
          num(g.min_trough) + ",\"arrival_time\":" + num(g.arrival_time) +
@@ -77,7 +77,7 @@ std::string summary_json(const sim::Simulation<2>& sim, const probes::ProbeSet<2
   return o;
 }
 
-std::string summary_text(const sim::Simulation<2>& sim, const probes::ProbeSet<2>& probes,
+std::string summary_text(const run::Simulation& sim, const run::ProbeSet& probes,
                          const sim::RunOutcome& outcome, double threshold, const std::string& result) {
   char buf[512];
   std::string o;
@@ -99,7 +99,7 @@ std::string summary_text(const sim::Simulation<2>& sim, const probes::ProbeSet<2
   }
   for (const auto& s : probes.series()) {
     if (s.gauge) {
-      const auto g = probes::ProbeSet<2>::summarise(s, threshold);
+      const auto g = run::ProbeSet::summarise(s, threshold);
       std::snprintf(buf, sizeof buf,
                     "  gauge %-12s x = %-7.4g max crest %+.4f m (lasting 25 ms: %+.4f m)  min trough %+.4f m"
                     "  arrival %s\n",

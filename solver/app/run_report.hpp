@@ -4,15 +4,14 @@
 // gauge / probe summaries.
 #include <string>
 
-#include "probes/probe_set.hpp"
+#include "run/dimension.hpp"
 #include "sim/run_outcome.hpp"
-#include "sim/simulation.hpp"
 
 namespace landslide::app {
 
-std::string summary_json(const sim::Simulation<2>& sim, const probes::ProbeSet<2>& probes,
+std::string summary_json(const run::Simulation& sim, const run::ProbeSet& probes,
                          const sim::RunOutcome& outcome, double threshold, const std::string& result);
-std::string summary_text(const sim::Simulation<2>& sim, const probes::ProbeSet<2>& probes,
+std::string summary_text(const run::Simulation& sim, const run::ProbeSet& probes,
                          const sim::RunOutcome& outcome, double threshold, const std::string& result);
 
 }  // namespace landslide::app

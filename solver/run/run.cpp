@@ -15,7 +15,7 @@
 namespace landslide::run {
 
 io::RunMetadata run_metadata(const io::ScenarioRecord& scenario, const scene::Scene& scene,
-                             const sim::Config<2>& config) {
+                             const sim::Config<kDim>& config) {
   io::RunMetadata meta;
   meta.scenario = scenario;
   meta.solver_version = LANDSLIDE_VERSION;
@@ -32,7 +32,7 @@ Run::Run(Request request, Listener& listener) : request_(std::move(request)), li
   const bool resuming =
       request_.start == Start::Checkpoint ||
       (request_.start == Start::OwnCheckpointIfAny &&
-       std::filesystem::exists(io::RunFiles<2>::checkpoint_path_for(request_.result_path)));
+       std::filesystem::exists(io::RunFiles<kDim>::checkpoint_path_for(request_.result_path)));
   set_up(!resuming);  // a resumed run takes the settled stress from its checkpoint
   const auto dir = std::filesystem::path(request_.result_path).parent_path();
   std::error_code ec;
@@ -41,7 +41,7 @@ Run::Run(Request request, Listener& listener) : request_(std::move(request)), li
     throw NotStarted(NotStarted::Why::NoDirectory, "cannot create the directory '" + dir.string() + "': " + ec.message(),
                      ec.message());
   }
-  files_ = std::make_unique<io::RunFiles<2>>(request_.result_path,
+  files_ = std::make_unique<io::RunFiles<kDim>>(request_.result_path,
                                              run_metadata(request_.scenario, request_.scene, sim_->config()));
   if (resuming) resume();
   if (const auto& settled = sim_->config().settled) notes_.insert(notes_.begin(), sim::settling_message(*settled));
@@ -54,6 +54,7 @@ void Run::set_up(bool settle) {
   watch.should_stop = [this] { return listener_.should_stop(); };
   watch.progress = [this](const sim::Progress& p) { listener_.on_progress(p); };
   watch.interval = request_.progress_interval;
+  static_assert(kDim == 2, "sim::setup_2d sets up plane scenes only");
   sim::Setup2 setup;
   try {
     setup = sim::setup_2d(request_.scene, request_.threads.value_or(0), settle, watch);
@@ -63,8 +64,8 @@ void Run::set_up(bool settle) {
     throw NotStarted(NotStarted::Why::Unrunnable, e.what());
   }
   if (request_.threads) setup.config.threads = *request_.threads;
-  sim_ = std::make_unique<sim::Simulation<2>>(setup.config, std::move(setup.particles));
-  probes_ = std::make_unique<probes::ProbeSet<2>>(setup.config);
+  sim_ = std::make_unique<Simulation>(setup.config, std::move(setup.particles));
+  probes_ = std::make_unique<ProbeSet>(setup.config);
 }
 
 void Run::resume() {

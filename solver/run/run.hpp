@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/run_files.hpp"
+#include "run/dimension.hpp"
 #include "run/loop.hpp"
 #include "scene/scene.hpp"
 
@@ -18,12 +19,12 @@ namespace landslide::run {
 
 // What a front end hears from a run: the loop's reports (the settling's progress among them,
 // with `settling` set) and, before the loop, what the run starts from.
-class Listener : public Observer<2> {
+class Listener : public Observer<kDim> {
  public:
   // A line for the user before the run: the settled initial stress, a resume.
   virtual void on_note(const std::string&) {}
   // The run is about to start from this state (t = 0, or the checkpoint's time).
-  virtual void on_start(const sim::Simulation<2>&, const probes::ProbeSet<2>&) {}
+  virtual void on_start(const Simulation&, const ProbeSet&) {}
 };
 
 enum class Start {
@@ -70,8 +71,8 @@ class Run {
   // Writes RESULT.h5 (after a completed or stopped run).
   void write_result(const sim::RunOutcome& outcome) const;
 
-  const sim::Simulation<2>& simulation() const { return *sim_; }
-  const probes::ProbeSet<2>& probes() const { return *probes_; }
+  const Simulation& simulation() const { return *sim_; }
+  const ProbeSet& probes() const { return *probes_; }
   const std::string& result_path() const { return files_->result_path(); }
   // |η| a gauge must exceed for the wave to have arrived (probes::arrival_threshold).
   double arrival_threshold() const;
@@ -82,15 +83,15 @@ class Run {
 
   Request request_;
   Listener& listener_;
-  std::unique_ptr<sim::Simulation<2>> sim_;
-  std::unique_ptr<probes::ProbeSet<2>> probes_;
-  std::unique_ptr<io::RunFiles<2>> files_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<ProbeSet> probes_;
+  std::unique_ptr<io::RunFiles<kDim>> files_;
   std::vector<std::string> notes_;
 };
 
 // The metadata the files of a run record: the scenario, and the solver's version, active
 // physics, kernel and integrator for `config`.
 io::RunMetadata run_metadata(const io::ScenarioRecord& scenario, const scene::Scene& scene,
-                             const sim::Config<2>& config);
+                             const sim::Config<kDim>& config);
 
 }  // namespace landslide::run
