@@ -13,6 +13,19 @@
 #endif
 
 namespace landslide::run {
+namespace {
+
+void create_directory_of(const std::string& result_path) {
+  const auto dir = std::filesystem::path(result_path).parent_path();
+  std::error_code ec;
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    throw NotStarted(NotStarted::Why::NoDirectory,
+                     "cannot create the directory '" + dir.string() + "': " + ec.message(), ec.message());
+  }
+}
+
+}  // namespace
 
 io::RunMetadata run_metadata(const io::ScenarioRecord& scenario, const scene::Scene& scene,
                              const sim::Config<kDim>& config) {
@@ -34,18 +47,12 @@ Run::Run(Request request, Listener& listener) : request_(std::move(request)), li
       (request_.start == Start::OwnCheckpointIfAny &&
        std::filesystem::exists(io::RunFiles<kDim>::checkpoint_path_for(request_.result_path)));
   set_up(!resuming);  // a resumed run takes the settled stress from its checkpoint
-  const auto dir = std::filesystem::path(request_.result_path).parent_path();
-  std::error_code ec;
-  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    throw NotStarted(NotStarted::Why::NoDirectory, "cannot create the directory '" + dir.string() + "': " + ec.message(),
-                     ec.message());
-  }
+  create_directory_of(request_.result_path);
   files_ = std::make_unique<io::RunFiles<kDim>>(request_.result_path,
-                                             run_metadata(request_.scenario, request_.scene, sim_->config()));
-  if (resuming) resume();
-  if (const auto& settled = sim_->config().settled) notes_.insert(notes_.begin(), sim::settling_message(*settled));
-  for (const auto& note : notes_) listener_.on_note(note);
+                                                run_metadata(request_.scenario, request_.scene, sim_->config()));
+  const auto resumed = resuming ? resume() : std::nullopt;
+  if (const auto& settled = sim_->config().settled) listener_.on_note(sim::settling_message(*settled));
+  if (resumed) listener_.on_note(*resumed);
   listener_.on_start(*sim_, *probes_);
 }
 
@@ -68,16 +75,16 @@ void Run::set_up(bool settle) {
   probes_ = std::make_unique<ProbeSet>(setup.config);
 }
 
-void Run::resume() {
+std::optional<std::string> Run::resume() {
   const bool asked = request_.start == Start::Checkpoint;
   try {
     io::restore_checkpoint(asked ? request_.checkpoint : files_->checkpoint_path(), files_->metadata(), *sim_,
                            *probes_);
   } catch (const std::exception& e) {
     if (asked) throw NotStarted(NotStarted::Why::Unresumable, e.what());
-    notes_.push_back(std::string("checkpoint unusable (") + e.what() + "); starting from t = 0");
+    const std::string note = std::string("checkpoint unusable (") + e.what() + "); starting from t = 0";
     set_up(true);  // settled this time, if a slide asks
-    return;
+    return note;
   }
   const double end = sim_->config().end_time;
   // Asked for, a resume is to run on; found after a restart, a checkpoint may have been taken
@@ -87,11 +94,10 @@ void Run::resume() {
     why << "run.end_time (" << end << " s) is not after the checkpoint's time (" << sim_->time() << " s)";
     throw NotStarted(NotStarted::Why::Unresumable, why.str());
   }
-  if (!asked) {
-    char t[32];
-    std::snprintf(t, sizeof t, "%.6g", sim_->time());
-    notes_.push_back(std::string("resumed from the checkpoint at t = ") + t + " s");
-  }
+  if (asked) return std::nullopt;  // the user asked for it: nothing to tell
+  char t[32];
+  std::snprintf(t, sizeof t, "%.6g", sim_->time());
+  return std::string("resumed from the checkpoint at t = ") + t + " s";
 }
 
 sim::RunOutcome Run::advance() {

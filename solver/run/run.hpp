@@ -8,7 +8,6 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "io/run_files.hpp"
 #include "run/dimension.hpp"
@@ -53,8 +52,8 @@ class NotStarted : public std::runtime_error {
     Unresumable,  // Start::Checkpoint: another scenario's checkpoint, or one at or past run.end_time
     NoDirectory,  // the result's directory cannot be created; `reason` is the system's
   };
-  NotStarted(Why w, const std::string& what, std::string why_detail = {})
-      : std::runtime_error(what), why(w), reason(why_detail.empty() ? what : std::move(why_detail)) {}
+  NotStarted(Why w, const std::string& what, std::string system_reason = {})
+      : std::runtime_error(what), why(w), reason(system_reason.empty() ? what : std::move(system_reason)) {}
   Why why;
   std::string reason;
 };
@@ -79,14 +78,14 @@ class Run {
 
  private:
   void set_up(bool settle);
-  void resume();
+  // Restores the checkpoint that `request_.start` names; returns the note it makes, if any.
+  std::optional<std::string> resume();
 
   Request request_;
   Listener& listener_;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<ProbeSet> probes_;
   std::unique_ptr<io::RunFiles<kDim>> files_;
-  std::vector<std::string> notes_;
 };
 
 // The metadata the files of a run record: the scenario, and the solver's version, active
