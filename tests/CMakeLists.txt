@@ -12,6 +12,7 @@ add_executable(landslide_unit_tests
   unit/particle_store_test.cpp
   unit/printable_test.cpp
   unit/prescribed_motion_test.cpp
+  unit/result_reader_test.cpp
   unit/rigid_body_contact_test.cpp
   unit/scene_file_test.cpp
   unit/seepage_coupling_test.cpp
@@ -31,6 +32,7 @@ if(LANDSLIDE_SOLVER_TESTS)
   # Solver behaviour (checkpoints, determinism, guards, output, 3D) and the soil hard cases: short
   # runs that every preset's sanitizer also sees.
   add_executable(landslide_solver_tests
+    validation/run_layer_test.cpp
     validation/scene_property_test.cpp
     validation/soil_hard_cases_test.cpp
     validation/solver_behaviour_test.cpp
