@@ -9,6 +9,8 @@
 #                                # by side (about 25 minutes on 2 cores); --quick for a smoke check
 #   bash bench/run.sh water      # the water benchmarks (speed vs error on V1, V2 and V3's wall
 #                                # pressure at 3 resolutions each, throughput and memory; about 27 minutes)
+#   bash bench/run.sh v6         # V6, the solitary wave's crest loss and celerity at h/dx = 13 and 25
+#                                # (bench/v6_solitary.py; about 10 minutes)
 #   bash bench/run.sh soil       # the soil benchmarks (bench/soil_bench.py: V4 run-out and deposit
 #                                # edge at 4 resolutions, the V5 aspect-ratio sweep; about 20 minutes)
 #   bash bench/run.sh v2-long    # V2's surge front to T = 9.6 against both column sizes of Martin &
@@ -58,6 +60,9 @@ elif [[ "${1:-}" == v2-long ]]; then
 elif [[ "${1:-}" == soil ]]; then
   shift
   /usr/bin/python3 bench/soil_bench.py --solver build/release/solver/landslide-solve "$@"
+elif [[ "${1:-}" == v6 ]]; then
+  shift
+  /usr/bin/python3 bench/v6_solitary.py --solver build/release/solver/landslide-solve "$@"
 elif [[ "${1:-}" == water ]]; then
   shift
   /usr/bin/python3 bench/water_bench.py --solver build/release/solver/landslide-solve "$@"

@@ -30,6 +30,10 @@ gauges:
   - {name: g3, x: 10.0}
   - {name: g4, x: 12.5}
   - {name: g5, x: 15.0}
+# Wendland C2 (h = 2 dx): under the cubic spline at h = 1.21 dx the particles pair under the
+# crest and the pairing takes the crest's energy (docs/notes/v6_solitary_wave_loss.md).
+numerics:
+  kernel: KERNEL_WENDLAND_C2
 run:
   end_time: 4.5
   sample_interval: 0.005

@@ -40,7 +40,14 @@ double SolitaryProfile::eta(double x) const {
   return amplitude / (c * c);
 }
 
-double SolitaryProfile::velocity(double x) const { return celerity * eta(x) / depth; }
+// A wave of permanent form carries the mass flux c η through the frame moving with it, over the
+// depth h + η under its surface: u = c η/(h + η), uniform over the depth (u = c η/h gives the crest
+// 20 % too much speed at A/h = 0.2, and it grows and sheds a trough:
+// docs/notes/v6_solitary_wave_loss.md).
+double SolitaryProfile::velocity(double x) const {
+  const double e = eta(x);
+  return celerity * e / (depth + e);
+}
 
 std::optional<SolitaryProfile> solitary_profile(const Scene& s) {
   if (!s.water.solitary_wave) return std::nullopt;

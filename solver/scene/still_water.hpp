@@ -1,7 +1,7 @@
 #pragma once
 // The still water of a scene at t = 0: its level, depth, and the optional solitary wave
 // laid on it (Boussinesq profile, e.g. Dean & Dalrymple, "Water Wave Mechanics", §11.2):
-//   η(x) = A sech²(k (x − x0)),  k = sqrt(3A / (4h³)),  c = sqrt(g (h + A)),  u = c η / h.
+//   η(x) = A sech²(k (x − x0)),  k = sqrt(3A / (4h³)),  c = sqrt(g (h + A)),  u = c η / (h + η).
 #include <optional>
 
 #include "scene/scene.hpp"

@@ -20,4 +20,6 @@ gauges:
   - {name: g3, x: 4.0}
   - {name: g4, x: 4.5}
   - {name: g5, x: 5.0}
+# Wendland C2 as in scenes/solitary_wave.yaml (the cubic spline pairs under the crest).
+numerics: {kernel: KERNEL_WENDLAND_C2}
 run: {end_time: 2.2, sample_interval: 0.005}

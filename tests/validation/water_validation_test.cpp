@@ -212,13 +212,15 @@ TEST(V3Buchner, WallPressureAndFrontAgreeWithPeerSimulations) {
   EXPECT_NEAR(model_face, peer_face, 0.05 * peer_face);
 }
 
-// V6: a solitary wave keeps its amplitude and celerity. Coarse: h = 0.2 m, h/dx = 10,
-// A/h = 0.2, over 10h of travel.
+// V6: a solitary wave keeps its amplitude and celerity. Coarse: h = 0.2 m, h/dx = 10, A/h = 0.2,
+// Wendland C2 (the scene's), over 10h of travel, against V6's own targets (5 %, 3 %). The laid
+// wave adjusts over its first 5h at this spacing (g2 reads its crest early and 7 % low), so the
+// celerity is taken from g3 to g5. Measured: a5/a = 1.01, celerity −1.2 %.
 TEST(V6SolitaryWave, AmplitudeAndCelerity) {
   const auto r = run_scene("tests/scenes/solitary_coarse.yaml", {});
   ASSERT_EQ(r.outcome.status, sim::RunStatus::Completed) << r.outcome.diagnostic->message();
   const double a = 0.04, c = std::sqrt(9.81 * (0.2 + a));
-  // Crest time at each gauge: celerity from the first to the last downstream gauge.
+  // A gauge's crest and its time.
   auto crest = [&](const std::string& name, double* t_peak) {
     const auto& s = r.series(name);
     double best = -1e9;
@@ -231,15 +233,14 @@ TEST(V6SolitaryWave, AmplitudeAndCelerity) {
     return best;
   };
   double t3 = 0, t5 = 0;
-  const double a3 = crest("g2", &t3);
+  const double a3 = crest("g3", &t3);
   const double a5 = crest("g5", &t5);
-  const double celerity = (5.0 - 3.0) / (t5 - t3);
+  const double celerity = (5.0 - 4.0) / (t5 - t3);
   RecordProperty("celerity_ratio", std::to_string(celerity / c));
   RecordProperty("amplitude_ratio", std::to_string(a5 / a));
-  EXPECT_NEAR(celerity / c, 1.0, 0.05);
-  EXPECT_GT(a5 / a, 0.85);
-  EXPECT_LT(a5 / a, 1.1);
-  EXPECT_GT(a3, 0.85 * a);
+  EXPECT_NEAR(celerity / c, 1.0, 0.03);
+  EXPECT_NEAR(a5 / a, 1.0, 0.05);
+  EXPECT_NEAR(a5 / a3, 1.0, 0.05);
 }
 
 }  // namespace
