@@ -28,6 +28,9 @@ target_include_directories(landslide_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The version the result files record (run/run.cpp), on that file only: a new version rebuilds one file.
 set_source_files_properties(run/run.cpp PROPERTIES COMPILE_DEFINITIONS LANDSLIDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(landslide_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX hdf5::hdf5 PRIVATE landslide_warnings)
+# sqrt need not set errno (nothing reads it): otherwise each sqrt keeps a branch to the library
+# call, which stops the pair loops from vectorising.
+target_compile_options(landslide_solver PRIVATE -fno-math-errno)
 
 # Scene files: YAML -> protobuf JSON mapping -> landslide.v1.Scenario -> scene::Scene.
 # Protobuf (messages only) lives here, outside the solver proper; still no gRPC.

@@ -73,11 +73,22 @@ void WaterWater<D, Kernel>::gather(std::size_t i, const std::int32_t* first, con
                                    WaterSums<D>& out) const {
   const double* xs = x->data();
   const double* vs = v->data();
-  double xi[3] = {}, vi[3] = {};
-  for (int d = 0; d < D; ++d) xi[d] = xs[D * i + d], vi[d] = vs[D * i + d];
-  const double rho_i = rho[i], pt_i = pterm[i];
-  const bool open_i = !kPores || porosity[i] >= 1.0;
-  const double av_eps2 = av.eps2(), r_floor = 1e-9 * kernel.h;
+  // Components as scalars and the parameters as local copies: arrays and members read through
+  // `this` keep GCC from vectorising the loop (they stay in memory).
+  const double xi0 = xs[D * i], xi1 = xs[D * i + 1], xi2 = D == 3 ? xs[D * i + 2] : 0.0;
+  const double vi0 = vs[D * i], vi1 = vs[D * i + 1], vi2 = D == 3 ? vs[D * i + 2] : 0.0;
+  const Kernel kern = kernel;
+  const physics::ArtificialViscosity visc_av = av;
+  const physics::LaminarViscosity visc_lam = laminar;
+  const physics::DensityDiffusion diff = diffusion;
+  const double m_j = m, c = c0, eps = xsph_epsilon, s2 = support2;
+  const double* rho_s = rho;
+  const float* pt = pterm;
+  const float* vol_s = vol;
+  const double* por = porosity;
+  const double rho_i = rho_s[i], pt_i = pt[i];
+  const bool open_i = !kPores || por[i] >= 1.0;
+  const double av_eps2 = visc_av.eps2(), r_floor = 1e-9 * kern.h;
   double a0 = 0.0, a1 = 0.0, a2 = 0.0, rate = 0.0, d0 = 0.0, d1 = 0.0, d2 = 0.0;
   const int count = static_cast<int>(last - first);
   // With AVX2 or AVX-512 (the release-native preset) one SIMD loop over the partners; SSE2's
@@ -86,21 +97,17 @@ void WaterWater<D, Kernel>::gather(std::size_t i, const std::int32_t* first, con
 #pragma omp simd reduction(+ : a0, a1, a2, rate, d0, d1, d2)
 #endif
   for (int k = 0; k < count; ++k) {
-    const auto j = static_cast<std::size_t>(first[k]);
-    double xij[3] = {}, vij[3] = {};
-    double r2 = 0.0, vdx = 0.0;
-    for (int d = 0; d < D; ++d) {
-      xij[d] = xi[d] - xs[D * j + d];
-      vij[d] = vi[d] - vs[D * j + d];
-      r2 += xij[d] * xij[d];
-      vdx += vij[d] * xij[d];
-    }
+    const std::int32_t j = first[k];
+    const double x0 = xi0 - xs[D * j], x1 = xi1 - xs[D * j + 1], x2 = D == 3 ? xi2 - xs[D * j + 2] : 0.0;
+    const double v0 = vi0 - vs[D * j], v1 = vi1 - vs[D * j + 1], v2 = D == 3 ? vi2 - vs[D * j + 2] : 0.0;
+    const double r2 = x0 * x0 + x1 * x1 + x2 * x2;
+    const double vdx = v0 * x0 + v1 * x1 + v2 * x2;
     const double r = std::sqrt(r2);
-    const double rho_j = rho[j];
-    double scalar = physics::pressure_gradient_factor(m, pt_i, pterm[j]);
+    const double rho_j = rho_s[j];
+    double scalar = physics::pressure_gradient_factor(m_j, pt_i, pt[j]);
     double f = 0.0;
     if constexpr (kLaminar) {
-      f = r2 < support2 ? kernel.grad_factor(r) : 0.0;
+      f = r2 < s2 ? kern.grad_factor(r) : 0.0;
     } else {
       // One division for the kernel's 1/r and the viscosity's 1/((r² + ε) ρ̄); r is kept off
       // zero (coincident particles), where the kernel's inner piece, which needs no 1/r, applies.
@@ -108,27 +115,28 @@ void WaterWater<D, Kernel>::gather(std::size_t i, const std::int32_t* first, con
       const double denom = r2 + av_eps2;
       const double r_safe = r > r_floor ? r : r_floor;
       const double t = 1.0 / (r_safe * denom * rho_mean);
-      f = r2 < support2 ? kernel.grad_factor(r, t * denom * rho_mean) : 0.0;
-      scalar -= m * av.pi_q(vdx, denom, t * r_safe, c0, rho_mean);
+      f = r2 < s2 ? kern.grad_factor(r, t * denom * rho_mean) : 0.0;
+      scalar -= m_j * visc_av.pi_q(vdx, denom, t * r_safe, c, rho_mean);
     }
-    double drate = m * vdx * f;  // continuity.hpp, unrolled for the SIMD loop
+    double drate = m_j * vdx * f;  // continuity.hpp, unrolled for the SIMD loop
     if constexpr (kDiffuse) {
-      const bool open = !kPores || (open_i && porosity[j] >= 1.0);
-      const double dd = diffusion.rate(rho_i, rho_j, xij[sph::kVertical], f, static_cast<double>(vol[j]));
+      const bool open = !kPores || (open_i & (por[j] >= 1.0));  // &: no branch
+      static_assert(sph::kVertical == 1, "x1 is the vertical");
+      const double dd = diff.rate(rho_i, rho_j, x1, f, static_cast<double>(vol_s[j]));
       drate += open ? dd : 0.0;
     }
     rate += drate;
     const double sf = scalar * f;
     double visc = 0.0;
-    if constexpr (kLaminar) visc = laminar.factor(m, f, r2, rho_i, rho_j);
+    if constexpr (kLaminar) visc = visc_lam.factor(m_j, f, r2, rho_i, rho_j);
     double wx = 0.0;
-    if constexpr (kXsph) wx = -xsph_epsilon * static_cast<double>(vol[j]) * (r2 < support2 ? kernel.w(r) : 0.0);
-    a0 += sf * xij[0] + visc * vij[0];
-    a1 += sf * xij[1] + visc * vij[1];
-    if constexpr (D == 3) a2 += sf * xij[2] + visc * vij[2];
-    d0 += wx * vij[0];
-    d1 += wx * vij[1];
-    if constexpr (D == 3) d2 += wx * vij[2];
+    if constexpr (kXsph) wx = -eps * static_cast<double>(vol_s[j]) * (r2 < s2 ? kern.w(r) : 0.0);
+    a0 += sf * x0 + visc * v0;
+    a1 += sf * x1 + visc * v1;
+    if constexpr (D == 3) a2 += sf * x2 + visc * v2;
+    d0 += wx * v0;
+    d1 += wx * v1;
+    if constexpr (D == 3) d2 += wx * v2;
   }
   out.acc[0] += a0;
   out.acc[1] += a1;
