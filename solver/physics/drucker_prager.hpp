@@ -13,10 +13,16 @@
 //                when −α_φ I1 + k_c < 0), then radial scaling s ← r s, r = (−α_φ I1 + k_c)/√J2
 //                when r < 1.
 // With α_ψ = 3 sinψ the formulas are Bui's own (27 α_φ K sinψ + G, 9K sinψ I).
+// As a slide material (slide_material.hpp) the stress is objective: dσ/dt = σ̊ + ω σ − σ ω
+// (jaumann_rate.hpp), advanced by σ ← return_map(σ + Δt dσ/dt); its state is σ and the
+// accumulated equivalent plastic strain ∫ λ̇/√3 dt.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
+#include "physics/jaumann_rate.hpp"
 #include "physics/linear_elasticity.hpp"
+#include "physics/slide_material.hpp"
 #include "physics/stress_tensor.hpp"
 
 namespace landslide::physics {
@@ -24,6 +30,10 @@ namespace landslide::physics {
 enum class DilatancyForm { Bui2008, AlphaPsi };
 
 struct DruckerPrager {
+  static constexpr std::string_view kName = "Drucker-Prager";
+  static constexpr std::array kState{sph::Field::Stress, sph::Field::PlasticStrain};
+  static constexpr bool kSkeleton = true;
+
   ElasticModuli elastic;
   double alpha_phi = 0.0;  // α_φ
   double k_c = 0.0;        // Pa
@@ -93,6 +103,25 @@ struct DruckerPrager {
       stress = r * deviator(stress) + (i1 / 3.0) * Tensor3::Identity();
     }
   }
+
+  double signal_speed(double density) const { return elastic.p_wave_speed(density); }
+  double max_kinematic_viscosity(double) const { return 0.0; }
+
+  // The Jaumann rate dσ/dt for a velocity gradient L, and λ̇/√3 = √(2/3 ėᵖ:ėᵖ) for this
+  // potential.
+  MaterialRate rates(const Tensor3& stress, const Tensor3& velocity_gradient) const {
+    const Rate constitutive = rate(stress, strain_rate(velocity_gradient));
+    return {constitutive.stress_rate + jaumann_rotation(stress, spin_rate(velocity_gradient)),
+            constitutive.multiplier * (1.0 / std::sqrt(3.0))};
+  }
+
+  Tensor3 update(const Tensor3& stress, const Tensor3& stress_rate, double dt, double) const {
+    Tensor3 trial = stress + dt * stress_rate;
+    return_map(trial);
+    return trial;
+  }
 };
+
+static_assert(SlideMaterial<DruckerPrager>);
 
 }  // namespace landslide::physics

@@ -5,12 +5,14 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "physics/bingham_fluid.hpp"
 #include "physics/damping_zone.hpp"
 #include "physics/drucker_prager.hpp"
-#include "physics/prescribed_motion.hpp"
+#include "physics/rigid_slide.hpp"
 #include "physics/seepage_coupling.hpp"
 #include "physics/soil_density_floor.hpp"
 #include "scene/scene.hpp"
@@ -31,25 +33,28 @@ struct WaterModel {
   double interface_separation = 0.0;  // ε of soil_water_coupling.hpp's unlike-pair repulsion; 0 = off
 };
 
-// One slide's constants, resolved once (slide index = the particles' Body): a Drucker–Prager
-// soil; a Bingham fluid (then `model` is unused and the stress is the fluid's function of the
-// strain rate and density; the pore pressure does not apply: its stress is total); or a rigid
-// body, stress-free, in prescribed motion (it moves by its keyframes and only the water feels
-// it) or sliding freely (one translating body under gravity, water and wall contact).
+// The slide materials a run knows (physics/slide_material.hpp's contract); a new one is its
+// own header and one more alternative here.
+using SlideLaw = std::variant<physics::DruckerPrager, physics::BinghamFluid, physics::RigidSlide>;
+
+// One slide's constants, resolved once (slide index = the particles' Body): its material law
+// and what every material has (mass, the time step's signal speed, the seepage and K0
+// constants a Drucker–Prager slide uses). The soil's rates and stress kicks visit `law` once per
+// slide, outside their particle loops.
 struct SoilMaterial {
-  physics::DruckerPrager model;
-  bool bingham = false;
-  physics::BinghamFluid fluid;
-  bool rigid = false;
-  bool free_sliding = false;         // rigid: moved by gravity, water and walls, not keyframes
-  std::optional<double> basal_mu;    // free sliding: tan δ; nullopt = the touching walls' own
-  physics::PrescribedMotion motion;  // rigid, not free sliding
+  SlideLaw law;
   physics::SeepageSoil seepage;      // Drucker–Prager under the seepage coupling
   double rho0 = 0.0;
   double mass = 0.0;  // ρ0 Δx^D
   double k0 = 0.0;    // 1 − sinφ, for the geostatic stress and the diffusion's correction
-  double c_p = 0.0;   // P-wave speed, m/s
+  double c_p = 0.0;   // the law's signal speed at ρ0 (P-wave, Bingham: sound), m/s
   physics::SoilDensityFloor density_floor;  // Drucker–Prager only; off for Bingham and rigid slides
+
+  // The rigid body this slide is, or none.
+  const physics::RigidSlide* rigid() const { return std::get_if<physics::RigidSlide>(&law); }
+  bool skeleton() const {
+    return std::visit([](const auto& m) { return std::remove_cvref_t<decltype(m)>::kSkeleton; }, law);
+  }
 };
 
 // How soil meets one wall (wall index = the wall particles' Body).

@@ -43,7 +43,7 @@ std::optional<SettlingSummary> settle_initial_stress(const scene::Scene& s, cons
     if (!settling[b] || !(hi[b] >= lo[b])) continue;
     const SoilMaterial& mat = c.soil.materials[b];
     const double height = hi[b] - lo[b] + c.dx;
-    const double shear_speed = std::sqrt(mat.model.elastic.shear / mat.rho0);
+    const double shear_speed = std::sqrt(std::get<physics::DruckerPrager>(mat.law).elastic.shear / mat.rho0);
     omega = std::min(omega, 0.5 * kPi * shear_speed / height);
   }
   if (!std::isfinite(omega)) return std::nullopt;  // a SETTLE slide with no particles

@@ -106,38 +106,42 @@ SoilModel soil_model(const scene::Scene& s, double dx) {
     if (const auto* dp = std::get_if<scene::DruckerPrager>(&slide.material)) {
       const auto form = dp->plastic_potential == scene::PlasticPotential::Bui2008 ? physics::DilatancyForm::Bui2008
                                                                                   : physics::DilatancyForm::AlphaPsi;
-      mat.model = physics::DruckerPrager::make(dp->youngs_modulus, dp->poisson_ratio, dp->friction, dp->cohesion,
-                                               dp->dilatancy, form);
+      mat.law = physics::DruckerPrager::make(dp->youngs_modulus, dp->poisson_ratio, dp->friction, dp->cohesion,
+                                             dp->dilatancy, form);
       mat.rho0 = dp->density;
       mat.mass = dp->density * dx * dx;
       mat.k0 = 1.0 - std::sin(dp->friction);
-      mat.c_p = mat.model.elastic.p_wave_speed(dp->density);
       mat.density_floor = physics::SoilDensityFloor::of(s.numerics.soil_density_floor, dp->density);
-      m.c_max = std::max(m.c_max, mat.c_p);
       mat.seepage = {dp->porosity, dp->density, dp->permeability, dp->grain_diameter};
     } else if (const auto* b = std::get_if<scene::Bingham>(&slide.material)) {
-      mat.bingham = true;
-      mat.c_p = scene::bingham_sound_speed(s);
-      mat.fluid = {b->yield_stress, b->plastic_viscosity, b->regularisation, physics::TaitEos(b->density, mat.c_p)};
+      const physics::TaitEos eos(b->density, scene::bingham_sound_speed(s));
+      mat.law = physics::BinghamFluid{b->yield_stress, b->plastic_viscosity, b->regularisation, eos};
       mat.rho0 = b->density;
       mat.mass = b->density * dx * dx;
       mat.k0 = 1.0;  // a fluid at rest: isotropic stress
-      m.c_max = std::max(m.c_max, mat.c_p);
-      m.nu_max = std::max(m.nu_max, mat.fluid.max_viscosity() / b->density);
     } else if (const auto* rb = std::get_if<scene::RigidBody>(&slide.material)) {
-      mat.rigid = true;
+      physics::RigidSlide body;
       if (const auto* f = std::get_if<scene::RigidBody::FreeSliding>(&rb->motion)) {
-        mat.free_sliding = true;
-        if (f->basal_friction) mat.basal_mu = std::tan(*f->basal_friction);
+        body.free_sliding = true;
+        if (f->basal_friction) body.basal_mu = std::tan(*f->basal_friction);
       } else {
         for (const auto& k : std::get<scene::RigidBody::Prescribed>(rb->motion).keyframes) {
-          mat.motion.t.push_back(k.t);
-          mat.motion.v.push_back(k.velocity);
+          body.motion.t.push_back(k.t);
+          body.motion.v.push_back(k.velocity);
         }
       }
+      mat.law = std::move(body);
       mat.rho0 = rb->density;
       mat.mass = rb->density * dx * dx;
     }
+    // The time step's limits, from the law's contract.
+    std::visit(
+        [&](const auto& law) {
+          mat.c_p = law.signal_speed(mat.rho0);
+          m.nu_max = std::max(m.nu_max, law.max_kinematic_viscosity(mat.rho0));
+        },
+        mat.law);
+    m.c_max = std::max(m.c_max, mat.c_p);
     m.materials.push_back(mat);
   }
   for (const auto& w : s.walls) m.walls.push_back({w.contact, std::tan(w.friction)});
@@ -164,18 +168,18 @@ void geostatic_stress(const scene::Scene& s, const Config<2>& c, InitialParticle
   for (std::size_t i = 0; i < ip.size(); ++i) {
     if (ip.phase[i] != static_cast<std::uint8_t>(scene::Phase::Soil)) continue;
     const SoilMaterial& mat = c.soil.materials[ip.body[i]];
-    if (mat.rigid) continue;  // no stress
+    if (mat.rigid()) continue;  // no stress
     const double y_top = top.at({ip.body[i], column(ip.x[i].x())}) + 0.5 * c.dx;
     const double y = ip.x[i].y();
     double* st = &ip.stress[4 * i];
-    if (mat.bingham) {
+    if (const auto* fluid = std::get_if<physics::BinghamFluid>(&mat.law)) {
       // Total stress: the fluid's own weight and the water above its column, with the density
       // that its equation of state gives that pressure.
       const double water_above = c.plan.soil_water ? std::max(0.0, c.still_water_level - y_top) : 0.0;
       const double p = g * (mat.rho0 * (y_top - y) + c.water.rho0 * water_above);
       st[0] = st[1] = st[3] = -p;
       st[2] = 0.0;
-      ip.rho[i] = mat.fluid.eos.density(p);
+      ip.rho[i] = fluid->eos.density(p);
       continue;
     }
     const auto* dp = std::get_if<scene::DruckerPrager>(&s.slides[ip.body[i]].material);
@@ -193,7 +197,7 @@ void geostatic_stress(const scene::Scene& s, const Config<2>& c, InitialParticle
     st[3] = mat.k0 * syy;
     // Start on or inside the yield surface.
     physics::Tensor3 t = physics::unpack_stress<2>(st);
-    mat.model.return_map(t);
+    std::get<physics::DruckerPrager>(mat.law).return_map(t);
     physics::pack_stress<2>(t, st);
   }
 }
@@ -272,11 +276,11 @@ Setup2 setup_2d(const scene::Scene& s, int threads, bool settle, const SettlingW
     c.plan.soil_shepard = s.numerics.stress_regularisation == scene::StressRegularisation::Shepard;
     c.shepard_interval = s.numerics.shepard_interval;
     c.plan.bingham = std::any_of(c.soil.materials.begin(), c.soil.materials.end(),
-                                 [](const SoilMaterial& m) { return m.bingham; });
+                                 [](const SoilMaterial& m) { return std::holds_alternative<physics::BinghamFluid>(m.law); });
     c.plan.rigid = std::any_of(c.soil.materials.begin(), c.soil.materials.end(),
-                               [](const SoilMaterial& m) { return m.rigid; });
+                               [](const SoilMaterial& m) { return m.rigid() != nullptr; });
     c.plan.rigid_free = std::any_of(c.soil.materials.begin(), c.soil.materials.end(),
-                                    [](const SoilMaterial& m) { return m.free_sliding; });
+                                    [](const SoilMaterial& m) { return m.rigid() && m.rigid()->free_sliding; });
   }
   for (const auto& z : s.water.damping_zones) c.damping.push_back({z.x_start, z.x_end, z.strength});
   c.plan.damping = !c.damping.empty();
@@ -348,8 +352,9 @@ Setup2 setup_2d(const scene::Scene& s, int threads, bool settle, const SettlingW
       const SoilMaterial& mat = c.soil.materials[static_cast<std::size_t>(lp.body)];
       rho = mat.rho0;
       // A prescribed body starts at its first keyframe's velocity, not at initial_velocity.
+      const physics::RigidSlide* rigid = mat.rigid();
       const scene::Vec3 v0 =
-          mat.rigid && !mat.free_sliding ? scene::Vec3(mat.motion.velocity(0.0)) : slide.initial_velocity;
+          rigid && !rigid->free_sliding ? scene::Vec3(rigid->motion.velocity(0.0)) : slide.initial_velocity;
       v = sph::Vec<2>(v0.x(), v0.y());
     }
     if (c.plan.soil) {

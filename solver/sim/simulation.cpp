@@ -431,8 +431,8 @@ void Simulation<D>::rigid_body_rates() {
   Vec<D> water = Vec<D>::Zero(), v = Vec<D>::Zero();
   std::size_t count = 0;
   for (std::size_t i = 0; i < store_.size(); ++i) {
-    if (phase[i] != kSoil || !soil.materials[body[i]].free_sliding) continue;
-    const SoilMaterial& mat = soil.materials[body[i]];
+    const physics::RigidSlide* rigid = phase[i] == kSoil ? soil.materials[body[i]].rigid() : nullptr;
+    if (!rigid || !rigid->free_sliding) continue;
     water += a[i].template cast<double>();
     v = vp[i];
     ++count;
@@ -440,13 +440,14 @@ void Simulation<D>::rigid_body_rates() {
       if (phase[j] != kWall || !physics::RigidContact<D>::touches(x[i] - x[j], wall_normal[j], config_.dx)) return;
       const SoilWallContact& wall = soil.walls[body[j]];
       const double wall_mu = wall.contact == scene::WallContact::FreeSlip ? 0.0 : wall.mu;
-      rigid_contact_.add(wall_normal[j], mat.basal_mu.value_or(wall_mu));
+      rigid_contact_.add(wall_normal[j], rigid->basal_mu.value_or(wall_mu));
     });
   }
   if (count == 0) return;
   const Vec<D> acc = rigid_contact_.constrain(Vec<D>(config_.gravity + water / static_cast<double>(count)), v, dt_);
   for (std::size_t i = 0; i < store_.size(); ++i) {
-    if (phase[i] == kSoil && soil.materials[body[i]].free_sliding) a[i] = acc.template cast<float>();
+    const physics::RigidSlide* rigid = phase[i] == kSoil ? soil.materials[body[i]].rigid() : nullptr;
+    if (rigid && rigid->free_sliding) a[i] = acc.template cast<float>();
   }
 }
 
@@ -504,7 +505,7 @@ std::optional<Diagnostic> Simulation<D>::step() {
     rho[i] += half * drho[i];
     if (const auto* floor = floor_of(i)) rho[i] = floor->apply(rho[i]);
     // A rigid body moves as one: damping some of its particles would tear it.
-    if (phase[i] == kSoil && config_.plan.rigid && materials[body[i]].rigid) continue;
+    if (phase[i] == kSoil && config_.plan.rigid && materials[body[i]].rigid()) continue;
     for (const auto& zone : config_.damping) v[i] *= zone.factor(x[i][0], dt);
   }
   if (config_.plan.soil) kick_soil_stress(half, false);
@@ -546,7 +547,7 @@ void Simulation<D>::drain_trapped_water() {
         all += w;
         if (phase[j] != kSoil) return;
         soil += w;
-        if (config_.soil.materials[body[j]].rigid) return;  // a rigid body's particles keep their places
+        if (config_.soil.materials[body[j]].rigid()) return;  // a rigid body's particles keep their places
         const double score = rule.partner_score<D>(Vec<D>(x[j] - x[i]), sph::kVertical);
         if (score > best) best = score, partner = j;
       });
@@ -569,33 +570,20 @@ void Simulation<D>::rigid_body_velocity() {
   const std::uint8_t* body = store_.u8(Field::Body);
   for (std::size_t i = 0; i < store_.size(); ++i) {
     if (phase[i] != kSoil) continue;
-    const SoilMaterial& mat = config_.soil.materials[body[i]];
-    if (!mat.rigid) continue;
-    v[i] = mat.free_sliding ? rigid_contact_.project(v[i]) : Vec<D>(mat.motion.velocity(time_).template head<D>());
+    const physics::RigidSlide* rigid = config_.soil.materials[body[i]].rigid();
+    if (!rigid) continue;
+    v[i] = rigid->free_sliding ? rigid_contact_.project(v[i]) : Vec<D>(rigid->motion.velocity(time_).template head<D>());
   }
 }
 
 // Soil stress and plastic strain follow the same kick-drift-kick as ρ: half kick, predictor
-// for the evaluation, closing half kick; the return mapping follows every update.
+// for the evaluation, closing half kick; each slide's law advances the state it keeps.
 template <int D>
 void Simulation<D>::kick_soil_stress(double half, bool opening) {
-  const std::size_t n = store_.size();
-  double* stress = store_.f64(Field::Stress);
-  double* pred = store_.f64(Field::StressPred);
-  const double* rate = store_.f64(Field::StressRate);
-  double* ep = store_.f64(Field::PlasticStrain);
-  const double* ep_rate = store_.f64(Field::PlasticRate);
-  const double* rho = store_.f64(Field::Density);
-  const double* rp = store_.f64(Field::DensityPred);
-  const std::uint8_t* phase = store_.u8(Field::Phase);
-  const std::uint8_t* body = store_.u8(Field::Body);
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (phase[i] != kSoil) continue;
-    advance_stress<D>(config_.soil, body, stress, rate, half, stress, i, rho[i]);
-    ep[i] += half * ep_rate[i];
-    if (opening) advance_stress<D>(config_.soil, body, stress, rate, half, pred, i, rp[i]);
+  for (std::size_t b = 0; b < config_.soil.materials.size(); ++b) {
+    std::visit([&](const auto& law) { kick_slide_state<D>(law, static_cast<std::uint8_t>(b), store_, half, opening, threads); },
+               config_.soil.materials[b].law);
   }
 }
 
@@ -620,7 +608,7 @@ void Simulation<D>::shepard_stress() {
     for (std::size_t i = 0; i < n; ++i) {
       if (phase[i] != kSoil) continue;
       const SoilMaterial& mat = materials[body[i]];
-      if (mat.rigid || mat.bingham) continue;
+      if (!mat.skeleton()) continue;
       physics::ShepardStressSums<D> sums;
       sums.add(mat.mass / rho[i], kernel.w(0.0), &stress[i * K]);
       grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
@@ -634,7 +622,7 @@ void Simulation<D>::shepard_stress() {
   else filter(cubic_);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
-    if (phase[i] != kSoil || materials[body[i]].rigid || materials[body[i]].bingham) continue;
+    if (phase[i] != kSoil || !materials[body[i]].skeleton()) continue;
     std::copy_n(&filtered[i * K], K, &stress[i * K]);
   }
 }
