@@ -13,6 +13,7 @@ add_executable(landslide_unit_tests
   unit/rigid_body_contact_test.cpp
   unit/scene_file_test.cpp
   unit/seepage_coupling_test.cpp
+  unit/slide_material_test.cpp
   unit/soil_physics_test.cpp
   unit/soil_water_coupling_test.cpp
   unit/validation_cost_test.cpp
