@@ -16,6 +16,7 @@
 #include "physics/soil_water_coupling.hpp"
 #include "physics/xsph.hpp"
 #include "sim/config.hpp"
+#include "sph/neighbour_lists.hpp"
 #include "sph/vec.hpp"
 
 namespace landslide::interactions {
@@ -40,11 +41,7 @@ struct WaterSoilInterface {
     const sph::Vec<D> xi = x[i], vi = v[i];
     const double rho_i = rho[i], pt_i = pterm[i];
     double w_soil = 0.0;
-    for (const std::int32_t* k = first; k < last; ++k) {
-      const auto j = static_cast<std::size_t>(*k);
-      const sph::Vec<D> xij = xi - x[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 >= support2) continue;
+    sph::for_each_within<D>({first, last}, x, xi, support2, [&](std::size_t j, const sph::Vec<D>& xij, double r2) {
       const double r = std::sqrt(r2);
       const double f = kernel.grad_factor(r);
       const sph::Vec<D> vij = vi - v[j];
@@ -57,7 +54,7 @@ struct WaterSoilInterface {
       out.acc += coupling->water_factor(pt_i, pterm[j], rho_i, vij.dot(xij), r2, r, f, gate) * xij;
       out.rate += physics::continuity_rate<D>(m, vij, xij) * f;
       if (xsph) out.drift += physics::xsph_velocity<D>(xsph_epsilon, (*materials)[body[j]].mass / rho[j], w_ij, vij);
-    }
+    });
     return w_soil;
   }
 };

@@ -12,6 +12,7 @@
 #include "interactions/water_water.hpp"
 #include "physics/seepage_coupling.hpp"
 #include "sim/config.hpp"
+#include "sph/neighbour_lists.hpp"
 #include "sph/vec.hpp"
 
 namespace landslide::interactions {
@@ -34,11 +35,7 @@ struct WaterSoilSeepage {
   void gather(std::size_t i, const std::int32_t* first, const std::int32_t* last, WaterSums<D>& out) const {
     const sph::Vec<D> xi = x[i], vi = v[i];
     const double rho_i = rho[i];
-    for (const std::int32_t* k = first; k < last; ++k) {
-      const auto j = static_cast<std::size_t>(*k);
-      const sph::Vec<D> xij = xi - x[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 >= support2) continue;
+    sph::for_each_within<D>({first, last}, x, xi, support2, [&](std::size_t j, const sph::Vec<D>& xij, double r2) {
       const double r = std::sqrt(r2);
       const sph::Vec<D> vij = vi - v[j];
       const sim::SoilMaterial& mat = (*materials)[body[j]];
@@ -47,7 +44,7 @@ struct WaterSoilSeepage {
       const double beta = seepage->beta(mat.seepage, porosity[j], vij.norm());
       const double relax = physics::SeepageCoupling::relaxation(dt * (drag[i] + drag[j]));
       out.acc += physics::SeepageCoupling::drag_factor(beta, vol_s, kernel.w(r), rho_i, relax) * vij;
-    }
+    });
   }
 };
 

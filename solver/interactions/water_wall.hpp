@@ -17,6 +17,7 @@
 #include "physics/laminar_viscosity.hpp"
 #include "physics/pressure_gradient.hpp"
 #include "physics/wall_repulsion.hpp"
+#include "sph/neighbour_lists.hpp"
 #include "sph/particle_fields.hpp"
 #include "sph/vec.hpp"
 
@@ -40,11 +41,7 @@ struct WaterWall {
   void gather(std::size_t i, const std::int32_t* first, const std::int32_t* last, WaterSums<D>& out) const {
     const sph::Vec<D> xi = x[i], vi = v[i];
     const double rho_i = rho[i], pt_i = pterm[i];
-    for (const std::int32_t* k = first; k < last; ++k) {
-      const auto j = static_cast<std::size_t>(*k);
-      const sph::Vec<D> xij = xi - x[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 >= support2) continue;
+    sph::for_each_within<D>({first, last}, x, xi, support2, [&](std::size_t j, const sph::Vec<D>& xij, double r2) {
       const double r = std::sqrt(r2);
       const double f = kernel.grad_factor(r);
       const bool no_slip = flags[j] & sph::kNoSlip;
@@ -54,7 +51,7 @@ struct WaterWall {
       out.acc += (scalar * f) * xij;
       if (no_slip && laminar) out.acc += viscosity.factor(m, f, r2, rho_i, rho[j]) * sph::Vec<D>(vi - v[j]);
       out.acc += repulsion.factor(r) * xij;
-    }
+    });
   }
 };
 

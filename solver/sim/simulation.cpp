@@ -243,12 +243,8 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   update_neighbours(support2);
   // Calls f(j, r²) for each partner j in `group` of particle i inside the support, in storage order.
   auto near = [&](std::size_t i, int group, auto&& f) {
-    const Vec<D> xi = x[i];
-    for (const std::int32_t k : lists_.group(i, group)) {
-      const auto j = static_cast<std::size_t>(k);
-      const double r2 = (xi - x[j]).squaredNorm();
-      if (r2 < support2) f(j, r2);
-    }
+    sph::for_each_within<D>(lists_.group(i, group), x, x[i], support2,
+                            [&](std::size_t j, const Vec<D>&, double r2) { f(j, r2); });
   };
   const std::uint8_t* body = config_.plan.soil ? store_.u8(Field::Body) : nullptr;
   double* porosity = kSeepage ? store_.f64(Field::Porosity) : nullptr;

@@ -19,17 +19,19 @@
 
 namespace landslide::sph {
 
+// A particle's partners of one group: indices into the particle store.
+struct Partners {
+  const std::int32_t* first;
+  const std::int32_t* last;
+  const std::int32_t* begin() const { return first; }
+  const std::int32_t* end() const { return last; }
+  bool empty() const { return first == last; }
+};
+
 template <int D, int Groups>
 class NeighbourLists {
  public:
-  // A particle's partners of one group: indices into the particle store.
-  struct Range {
-    const std::int32_t* first;
-    const std::int32_t* last;
-    const std::int32_t* begin() const { return first; }
-    const std::int32_t* end() const { return last; }
-    bool empty() const { return first == last; }
-  };
+  using Range = Partners;
 
   explicit NeighbourLists(std::size_t particles) : start_(particles * Groups + 1, 0) {}
 
@@ -102,5 +104,17 @@ class NeighbourLists {
   std::vector<std::uint32_t> start_;  // particle i's group g: [start_[i·G + g], start_[i·G + g + 1])
   std::vector<std::int32_t> entries_;
 };
+
+// Calls f(j, xᵢ − xⱼ, r²) for each listed partner j closer than sqrt(support2) to xi, in the
+// list's order: the lists hold partners out to the support plus the skin.
+template <int D, typename F>
+void for_each_within(Partners partners, const Vec<D>* x, const Vec<D>& xi, double support2, F&& f) {
+  for (const std::int32_t k : partners) {
+    const auto j = static_cast<std::size_t>(k);
+    const Vec<D> xij = xi - x[j];
+    const double r2 = xij.squaredNorm();
+    if (r2 < support2) f(j, xij, r2);
+  }
+}
 
 }  // namespace landslide::sph
