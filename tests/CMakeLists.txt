@@ -5,6 +5,7 @@ add_executable(landslide_unit_tests
   unit/cell_grid_test.cpp
   unit/neighbour_lists_test.cpp
   unit/water_interactions_test.cpp
+  unit/soil_interactions_test.cpp
   unit/gauge_summary_test.cpp
   unit/geometry_test.cpp
   unit/heller_hager_test.cpp
@@ -67,6 +68,7 @@ if(LANDSLIDE_SOLVER_TESTS)
   set(smoke_scenes
     "column_collapse_bui2008 0.0004 0.0002"
     "dam_break_buchner 0.002 0.001"
+    "dam_break_lobovsky 0.001 0.0005"
     "dam_break_martin_moyce 0.001 0.0005"
     "fast_slide_subaerial 0.0015 0.0007"
     "hydrostatic_tank 0.002 0.001"

@@ -39,11 +39,10 @@ constexpr std::uint8_t kSoil = static_cast<std::uint8_t>(scene::Phase::Soil);
 constexpr std::uint8_t kLost = static_cast<std::uint8_t>(scene::Phase::Lost);
 // Water and soil are the phases the integrator moves (Phase::Water = 0, Soil = 1).
 constexpr bool moves(std::uint8_t phase) { return phase <= kSoil; }
-// The neighbour lists' groups, and the skin in units of h. A skin s lists (1 + s/2)^D times
+// The neighbour lists' skin in units of h. A skin s lists (1 + s/2)^D times
 // the pairs inside the support and lasts s/(2 u) steps at a fastest travel of u h a step; the
 // reference dam break's surge reaches u = 0.014, and storage is re-sorted (which rebuilds the
 // lists) every ten steps by default, so a wider skin than 0.2 buys few builds for many pairs.
-constexpr int kListWater = 0, kListSoil = 1, kListWall = 2;
 constexpr double kSkin = 0.2;
 
 const char* phase_name(std::uint8_t p) {
@@ -77,10 +76,9 @@ Simulation<D>::Simulation(Config<D> config, InitialParticles<D>&& init)
     : config_(std::move(config)),
       eos_(config_.water.rho0, config_.water.c0 > 0 ? config_.water.c0 : 1.0),
       store_(init.size(), {config_.plan.soil, config_.plan.xsph, config_.plan.soil_consistent_diffusion, config_.plan.separation}, typename sph::ParticleStore<D>::Deferred{}),
-      // Cells of h searched two deep: 5x5 cells hold fewer non-neighbours than 3x3 of 2h; with
-      // water, whose loops use the lists, cells of h + skin/2, so that the walk reaches 2h + skin.
-      grid_(config_.grid_lo, config_.grid_hi, config_.plan.water ? config_.h * (1.0 + 0.5 * kSkin) : config_.h,
-            init.size(), 2),
+      // Cells of h + skin/2 searched two deep, so that the walk reaches the lists' 2h + skin: 5x5
+      // cells hold fewer non-neighbours than 3x3 of 2h + skin.
+      grid_(config_.grid_lo, config_.grid_hi, config_.h * (1.0 + 0.5 * kSkin), init.size(), 2),
       lists_(init.size()),
       skin_(kSkin * config_.h),
       cubic_(physics::normalised_on_lattice<D>(physics::CubicSpline<D>(config_.h), config_.dx)),
@@ -170,33 +168,37 @@ void Simulation<D>::restore(double time, double dt, std::int64_t step, std::int6
 // Water or soil over a side wall has left the tank even while the grid's padding still holds
 // it: parked now, it is taken out of the run (handle_outside) before it can fall down behind
 // the wall and reach the walls from their back. A lost particle stays parked wherever it was
-// lost, so that no pair loop takes it for water. The soil's loops walk the grid, so a run with
-// soil bins every step; the lists are rebuilt only when needed (their sums do not depend on when).
+// lost, so that no pair loop takes it for water. The grid is binned only to rebuild the lists
+// (their sums do not depend on when), when they are stale or a particle may have crossed the skin.
 template <int D>
 void Simulation<D>::update_neighbours(double support2) {
-  const std::size_t n = store_.size();
+  if (!lists_stale_ && 2.0 * drift_ <= skin_) return;
+  bin_particles();
   const Vec<D>* x = store_.vec(Field::Position);
   const std::uint8_t* phase = store_.u8(Field::Phase);
   const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
-  // Only water's loops use the lists (a soil-only run has none).
-  const bool rebuild = config_.plan.water && (lists_stale_ || 2.0 * drift_ > skin_);
-  if (config_.plan.water && !rebuild && !config_.plan.soil) return;
-  outside_ = grid_.build(x, n, threads, [&](std::size_t i) {
-    return phase[i] == kLost || (moves(phase[i]) && over_a_side(x[i]));
-  });
-  if (!rebuild) return;
   const double reach = std::sqrt(support2) + skin_;
-  // Walls gather only water (their extrapolation); water and soil gather every phase.
+  // Water and soil gather every phase; walls gather the water and soil they extrapolate from.
   lists_.build(grid_, x, reach * reach, threads,
                [&](std::size_t i) { return phase[i] != kLost; },
                [&](std::size_t i, std::size_t j) {
                  const std::uint8_t pj = phase[j];
                  if (pj == kWater) return kListWater;
-                 if (phase[i] == kWall) return -1;
-                 return pj == kSoil ? kListSoil : pj == kWall ? kListWall : -1;
+                 if (pj == kSoil) return kListSoil;
+                 return pj == kWall && phase[i] != kWall ? kListWall : -1;
                });
   drift_ = 0.0;
   lists_stale_ = false;
+}
+
+template <int D>
+void Simulation<D>::bin_particles() {
+  const Vec<D>* x = store_.vec(Field::Position);
+  const std::uint8_t* phase = store_.u8(Field::Phase);
+  const int threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
+  outside_ = grid_.build(x, store_.size(), threads, [&](std::size_t i) {
+    return phase[i] == kLost || (moves(phase[i]) && over_a_side(x[i]));
+  });
 }
 
 template <int D>
@@ -409,9 +411,10 @@ void Simulation<D>::evaluate(const Kernel& kernel) {
   }
 
   if (config_.plan.soil) {
-    soil_wall_extrapolation<D>(config_, kernel, store_, grid_, threads);
-    soil_rates<D>(config_, kernel, store_, grid_, dt_, threads, kInterface ? &coupling : nullptr,
-                  kSeepage ? &config_.seepage : nullptr, eval_time_);
+    soil_wall_extrapolation<D>(config_, kernel, store_, lists_, threads);
+    SoilEvaluation<D, Kernel>(config_, kernel, store_, lists_, dt_, threads, kInterface ? &coupling : nullptr,
+                              kSeepage ? &config_.seepage : nullptr, eval_time_)
+        .run();
     if (config_.plan.rigid_free) rigid_body_rates();
   }
   if (separate) {
@@ -444,12 +447,13 @@ void Simulation<D>::rigid_body_rates() {
     water += a[i].template cast<double>();
     v = vp[i];
     ++count;
-    grid_.for_each_neighbour(i, [&](std::size_t j) {
-      if (phase[j] != kWall || !physics::RigidContact<D>::touches(x[i] - x[j], wall_normal[j], config_.dx)) return;
+    for (const std::int32_t k : lists_.group(i, kListWall)) {
+      const auto j = static_cast<std::size_t>(k);
+      if (!physics::RigidContact<D>::touches(x[i] - x[j], wall_normal[j], config_.dx)) continue;
       const SoilWallContact& wall = soil.walls[body[j]];
       const double wall_mu = wall.contact == scene::WallContact::FreeSlip ? 0.0 : wall.mu;
       rigid_contact_.add(wall_normal[j], rigid->basal_mu.value_or(wall_mu));
-    });
+    }
   }
   if (count == 0) return;
   const Vec<D> acc = rigid_contact_.constrain(Vec<D>(config_.gravity + water / static_cast<double>(count)), v, dt_);
@@ -531,7 +535,10 @@ std::optional<Diagnostic> Simulation<D>::step() {
   ++step_;
 
   if (config_.sort_interval > 0 && step_ % config_.sort_interval == 0) {
-    // Storage follows the cell order of the last build, so neighbours sit close in memory.
+    // Storage follows the cell order, so neighbours sit close in memory. The cells are binned
+    // here, not taken from the lists' last build: when that was depends on the drift since the
+    // run (or its resumption) began, and the order must depend on the positions alone.
+    bin_particles();
     store_.permute(grid_.sorted());
     lists_stale_ = true;
   }
@@ -558,10 +565,12 @@ void Simulation<D>::drain_trapped_water() {
       if (!physics::TrappedWaterDrainage::squeezed(p[i])) continue;
       double soil = 0.0, all = 0.0, best = 0.0;
       std::size_t partner = n;
-      grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
+      auto add = [&](std::size_t, const Vec<D>&, double r2) { all += kernel.w(std::sqrt(r2)); };
+      sph::for_each_within<D>(lists_.group(i, kListWater), x, x[i], support2, add);
+      sph::for_each_within<D>(lists_.group(i, kListWall), x, x[i], support2, add);
+      sph::for_each_within<D>(lists_.group(i, kListSoil), x, x[i], support2, [&](std::size_t j, const Vec<D>&, double r2) {
         const double w = kernel.w(std::sqrt(r2));
         all += w;
-        if (phase[j] != kSoil) return;
         soil += w;
         if (config_.soil.materials[body[j]].rigid()) return;  // a rigid body's particles keep their places
         const double score = rule.partner_score<D>(Vec<D>(x[j] - x[i]), sph::kVertical);
@@ -628,9 +637,8 @@ void Simulation<D>::shepard_stress() {
       if (!mat.skeleton()) continue;
       physics::ShepardStressSums<D> sums;
       sums.add(mat.mass / rho[i], kernel.w(0.0), &stress[i * K]);
-      grid_.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
-        if (phase[j] != kSoil || body[j] != body[i]) return;
-        sums.add(mat.mass / rho[j], kernel.w(std::sqrt(r2)), &stress[j * K]);
+      sph::for_each_within<D>(lists_.group(i, kListSoil), x, x[i], support2, [&](std::size_t j, const Vec<D>&, double r2) {
+        if (body[j] == body[i]) sums.add(mat.mass / rho[j], kernel.w(std::sqrt(r2)), &stress[j * K]);
       });
       sums.result(&stress[i * K], &filtered[i * K]);
     }

@@ -20,6 +20,7 @@
 #include "physics/wendland_c2.hpp"
 #include "sim/config.hpp"
 #include "sim/diagnostic.hpp"
+#include "sim/list_groups.hpp"
 #include "sph/cell_grid.hpp"
 #include "sph/neighbour_lists.hpp"
 #include "sph/particle_store.hpp"
@@ -67,6 +68,7 @@ class Simulation {
   template <CouplingMode C, typename Kernel>
   void evaluate(const Kernel& kernel);
   void evaluate_rates();
+  void bin_particles();
   void update_neighbours(double support2);
   std::optional<Diagnostic> check_and_choose_dt();
   Diagnostic diagnose(std::size_t i, std::string quantity, double value, std::string advice) const;
@@ -87,7 +89,7 @@ class Simulation {
   // the support plus skin_ and rebuilt once a pair may have closed by skin_ (drift_ bounds
   // every particle's travel since the build), or when positions jumped or a particle left the
   // grid (lists_stale_).
-  sph::NeighbourLists<D, 3> lists_;
+  Lists<D> lists_;
   double skin_ = 0.0, drift_ = 0.0;
   bool lists_stale_ = true;
   // The run's kernels, their gradients normalised on the lattice once (the scene picks one).

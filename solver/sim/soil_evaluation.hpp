@@ -20,29 +20,25 @@
 //      seepage coupling, the water's p∇n pull and drag react on the soil (the pull's reactions
 //      add up to the buoyancy −(1 − n)∇p, seepage_coupling.hpp); either way the soil's
 //      continuity, velocity gradient and stress see soil and walls only.
-// Each particle writes only its own rates (gather, no atomics), so results do not depend on
-// the thread count.
+// The pair terms are the kernels of interactions/ (soil_soil, soil_wall, soil_water), over the
+// neighbour lists' groups; each particle writes only its own rates (gather, no atomics), and
+// each group is in storage order, so results depend neither on the thread count nor on when
+// the lists were built.
 #include <omp.h>
 
 #include <cmath>
 
+#include "interactions/soil_soil.hpp"
+#include "interactions/soil_wall.hpp"
+#include "interactions/soil_water.hpp"
 #include "physics/artificial_stress.hpp"
-#include "physics/artificial_viscosity.hpp"
-#include "physics/bingham_fluid.hpp"
-#include "physics/continuity.hpp"
-#include "physics/drucker_prager.hpp"
-#include "physics/jaumann_rate.hpp"
-#include "physics/soil_wall_contact.hpp"
-#include "physics/seepage_coupling.hpp"
-#include "physics/soil_water_coupling.hpp"
 #include "physics/renormalised_gradient.hpp"
 #include "physics/rigid_slide.hpp"
 #include "physics/slide_material.hpp"
-#include "physics/stress_diffusion.hpp"
-#include "physics/wall_repulsion.hpp"
+#include "physics/soil_wall_contact.hpp"
 #include "scene/particle_layout.hpp"
 #include "sim/config.hpp"
-#include "sph/cell_grid.hpp"
+#include "sim/list_groups.hpp"
 #include "sph/particle_store.hpp"
 
 namespace landslide::sim {
@@ -51,9 +47,11 @@ inline constexpr std::uint8_t kSoilPhase = static_cast<std::uint8_t>(scene::Phas
 inline constexpr std::uint8_t kWallPhase = static_cast<std::uint8_t>(scene::Phase::Wall);
 inline constexpr std::uint8_t kWaterPhase = static_cast<std::uint8_t>(scene::Phase::Water);
 
+// Walls take the stress and no-slip velocity extrapolated from the soil they list
+// (soil_wall_contact.hpp).
 template <int D, typename Kernel>
 void soil_wall_extrapolation(const Config<D>& config, const Kernel& kernel, sph::ParticleStore<D>& store,
-                             const sph::CellGrid<D>& grid, int threads) {
+                             const Lists<D>& lists, int threads) {
   using sph::Field;
   using sph::Vec;
   constexpr int K = physics::kStressComponents<D>;
@@ -69,267 +67,205 @@ void soil_wall_extrapolation(const Config<D>& config, const Kernel& kernel, sph:
   for (std::size_t i = 0; i < n; ++i) {
     if (phase[i] != kWallPhase) continue;
     physics::SoilWallSums<D> sums;
-    const Vec<D> xi = x[i];
-    grid.for_each_neighbour(i, [&](std::size_t j) {
-      if (phase[j] != kSoilPhase) return;
-      const Vec<D> xij = xi - x[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 >= support2) return;
-      sums.add(kernel.w(std::sqrt(r2)), &sp[j * K], rp[j], xij, vp[j]);
-    });
+    sph::for_each_within<D>(lists.group(i, kListSoil), x, x[i], support2,
+                            [&](std::size_t j, const Vec<D>& xij, double r2) {
+                              sums.add(kernel.w(std::sqrt(r2)), &sp[j * K], rp[j], xij, vp[j]);
+                            });
     sums.stress(config.gravity, &sp[i * K]);
     vw[i] = sums.no_slip_velocity();
   }
 }
 
+// The soil's rates of one evaluation: each slide's particles gather from their soil, wall and
+// (coupled) water partners through the interaction kernels, and the slide's law, chosen once
+// per slide, turns the sums into rates.
 template <int D, typename Kernel>
-void soil_rates(const Config<D>& config, const Kernel& kernel, sph::ParticleStore<D>& store,
-                const sph::CellGrid<D>& grid, double dt, int threads,
-                const physics::SoilWaterInterface* coupling, const physics::SeepageCoupling* seepage, double time) {
-  using sph::Field;
-  using sph::Vec;
-  using Grad = Eigen::Matrix<double, D, D>;
-  constexpr int K = physics::kStressComponents<D>;
-  const std::size_t n = store.size();
-  const Vec<D>* x = store.vec(Field::Position);
-  const Vec<D>* vp = store.vec(Field::VelocityPred);
-  const double* rp = store.f64(Field::DensityPred);
-  const double* sp = store.f64(Field::StressPred);
-  const float* pterm = store.f32(Field::PressureTerm);
-  const double* p = store.f64(Field::Pressure);
-  const double* porosity = store.f64(Field::Porosity);
-  const double* drag = store.f64(Field::DragRate);
-  const Vec<D>* vw = store.vec(Field::SoilWallVelocity);
-  const Vec<D>* wall_normal = store.vec(Field::WallNormal);
-  sph::VecF<D>* a = store.vecf(Field::Acceleration);
-  float* drho = store.f32(Field::DensityRate);
-  double* ds = store.f64(Field::StressRate);
-  double* dep = store.f64(Field::PlasticRate);
-  const std::uint8_t* phase = store.u8(Field::Phase);
-  const std::uint8_t* body = store.u8(Field::Body);
-  const float* share = coupling && config.plan.separation ? store.f32(Field::InterfaceShare) : nullptr;
-  const SoilModel& soil = config.soil;
-  const double h = config.h;
-  const double support2 = std::pow(Kernel::support * h, 2);
-  const Vec<D> g = config.gravity;
-  const double g_norm = g.norm();
-  const physics::ArtificialViscosity av{soil.alpha, 0.0, h};
-  const physics::WallRepulsion repulsion{0.01 * soil.c_max * soil.c_max, config.dx};
-  double* art = store.f64(Field::ArtificialStress);
-  const bool artificial = config.plan.soil_artificial_stress;
-  const double w_dp = kernel.w(config.dx);
-  if (artificial) {
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (phase[i] == kSoilPhase) physics::artificial_stress<D>(&sp[i * K], rp[i], soil.artificial_stress_epsilon, &art[i * K]);
+class SoilEvaluation {
+ public:
+  static constexpr int K = physics::kStressComponents<D>;
+  using Field = sph::Field;
+  using Vec = sph::Vec<D>;
+
+  SoilEvaluation(const Config<D>& config, const Kernel& kernel, sph::ParticleStore<D>& store, const Lists<D>& lists,
+                 double dt, int threads, const physics::SoilWaterInterface* coupling,
+                 const physics::SeepageCoupling* seepage, double time)
+      : config_(config), kernel_(kernel), store_(store), lists_(lists), dt_(dt), time_(time), threads_(threads),
+        coupling_(coupling), seepage_(seepage), support2_(std::pow(Kernel::support * config.h, 2)),
+        x_(store.vec(Field::Position)), vp_(store.vec(Field::VelocityPred)), rp_(store.f64(Field::DensityPred)),
+        sp_(store.f64(Field::StressPred)), pterm_(store.f32(Field::PressureTerm)), p_(store.f64(Field::Pressure)),
+        porosity_(store.f64(Field::Porosity)), phase_(store.u8(Field::Phase)), body_(store.u8(Field::Body)),
+        a_(store.vecf(Field::Acceleration)), drho_(store.f32(Field::DensityRate)), ds_(store.f64(Field::StressRate)),
+        dep_(store.f64(Field::PlasticRate)),
+        sgrad_(config.plan.soil_consistent_diffusion ? store.f64(Field::StressGradient) : nullptr),
+        soil_soil_{kernel, support2_, viscosity(config), config.plan.soil_artificial_stress, kernel.w(config.dx),
+                   config.soil.artificial_stress_exponent, &config.soil.materials, x_, vp_, rp_, sp_,
+                   store.f64(Field::ArtificialStress), pterm_, sgrad_, body_},
+        soil_wall_{kernel, support2_, viscosity(config), {0.01 * config.soil.c_max * config.soil.c_max, config.dx},
+                   &config.soil.walls, seepage, x_, sp_, store.vec(Field::SoilWallVelocity),
+                   store.vec(Field::WallNormal), p_, rp_, porosity_, body_},
+        interface_{kernel, support2_, coupling, x_, vp_, rp_, pterm_,
+                   coupling && config.plan.separation ? store.f32(Field::InterfaceShare) : nullptr},
+        seepage_water_{kernel, support2_, dt, seepage, x_, vp_, rp_, p_, porosity_, store.f64(Field::DragRate)} {
+    if (config.plan.soil_artificial_stress) artificial_stress(store.f64(Field::ArtificialStress));
+  }
+
+  void run() {
+    if (sgrad_) stress_gradients();
+    // One slide at a time, its law chosen once (physics/slide_material.hpp): a body without a
+    // stress moves as one; the others gather from soil, walls and water.
+    for (std::size_t b = 0; b < config_.soil.materials.size(); ++b) {
+      const SoilMaterial& mat = config_.soil.materials[b];
+      std::visit([&](const auto& law) { slide(law, mat, static_cast<std::uint8_t>(b)); }, mat.law);
+    }
+  }
+
+ private:
+  static physics::ArtificialViscosity viscosity(const Config<D>& config) { return {config.soil.alpha, 0.0, config.h}; }
+
+  template <typename M>
+  void slide(const M& law, const SoilMaterial& mat, std::uint8_t body) {
+    if constexpr (physics::has_state<M>(Field::Stress)) {
+      continuum(law, mat, body);
+    } else {
+      rigid(law, mat, body);
+    }
+  }
+
+  void artificial_stress(double* art) {
+    const double epsilon = config_.soil.artificial_stress_epsilon;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::size_t i = 0; i < store_.size(); ++i) {
+      if (phase_[i] == kSoilPhase) physics::artificial_stress<D>(&sp_[i * K], rp_[i], epsilon, &art[i * K]);
     }
   }
 
   // The consistent diffusion's renormalised stress gradients, from the same soil pairs.
-  double* sgrad = config.plan.soil_consistent_diffusion ? store.f64(Field::StressGradient) : nullptr;
-  if (sgrad) {
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (phase[i] != kSoilPhase) continue;
+  void stress_gradients() {
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t i = 0; i < store_.size(); ++i) {
+      if (phase_[i] != kSoilPhase) continue;
       physics::RenormalisedGradient<D, K> grad;
-      const double* si = &sp[i * K];
-      grid.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
-        if (j == i || phase[j] != kSoilPhase) return;
-        double diff[K];
-        for (int c = 0; c < K; ++c) diff[c] = sp[j * K + c] - si[c];
-        grad.add(x[i] - x[j], kernel.grad_factor(std::sqrt(r2)), soil.materials[body[j]].mass / rp[j], diff);
-      });
+      const double* si = &sp_[i * K];
+      sph::for_each_within<D>(lists_.group(i, kListSoil), x_, x_[i], support2_,
+                              [&](std::size_t j, const Vec& xij, double r2) {
+                                double diff[K];
+                                for (int c = 0; c < K; ++c) diff[c] = sp_[j * K + c] - si[c];
+                                grad.add(xij, kernel_.grad_factor(std::sqrt(r2)),
+                                         config_.soil.materials[body_[j]].mass / rp_[j], diff);
+                              });
       const Eigen::Matrix<double, D, K> gradient = grad.solve();
       for (int c = 0; c < K; ++c) {
-        for (int d = 0; d < D; ++d) sgrad[(i * K + c) * D + d] = gradient(d, c);
+        for (int d = 0; d < D; ++d) sgrad_[(i * K + c) * D + d] = gradient(d, c);
       }
     }
   }
 
+  // Soil particle i of a slide with law M, as its pair loops see it.
+  template <typename M>
+  interactions::SoilParticle<D> particle(std::size_t i, const SoilMaterial& mat) const {
+    // The geostatic gradient the diffusion leaves alone: the buoyant unit weight under water.
+    const bool submerged = coupling_ ? x_[i][sph::kVertical] < coupling_->level : (seepage_ && p_[i] > 0.0);
+    const double rho_w = coupling_ ? coupling_->eos.rho0 : (seepage_ ? (1.0 - porosity_[i]) * seepage_->rho_w : 0.0);
+    return {i,
+            x_[i],
+            vp_[i],
+            rp_[i],
+            1.0 / (rp_[i] * rp_[i]),
+            pterm_[i],
+            &sp_[i * K],
+            &mat,
+            {M::kSkeleton ? 2.0 * config_.soil.zeta * config_.h * mat.c_p : 0.0, config_.h},
+            // The pore pressure loads a soil skeleton; a Bingham slide's stress is already total.
+            M::kSkeleton ? coupling_ : nullptr,
+            (mat.rho0 - (submerged ? rho_w : 0.0)) * config_.gravity.norm()};
+  }
+
   // A slide whose law has a stress: every particle gathers from soil, walls and (coupled)
   // water, and its law turns the velocity gradient into the stress rate.
-  auto continuum_rates = [&]<typename M>(const M& law, const SoilMaterial& mat, std::uint8_t slide) {
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (phase[i] != kSoilPhase || body[i] != slide) continue;
-      const physics::StressDiffusion<D> diffusion{M::kSkeleton ? 2.0 * soil.zeta * h * mat.c_p : 0.0, h};
-      // The pore pressure loads a soil skeleton; a Bingham slide's stress is already total.
-      const physics::SoilWaterInterface* pore = M::kSkeleton ? coupling : nullptr;
-      // The geostatic gradient the diffusion leaves alone: the buoyant unit weight under water.
-      const bool submerged = coupling ? x[i][sph::kVertical] < coupling->level : (seepage && p[i] > 0.0);
-      const double rho_w = coupling ? coupling->eos.rho0 : (seepage ? (1.0 - porosity[i]) * seepage->rho_w : 0.0);
-      const double unit_weight = (mat.rho0 - (submerged ? rho_w : 0.0)) * g_norm;
-      const Vec<D> xi = x[i];
-      const Vec<D> vi = vp[i];
-      const double rhoi = rp[i];
-      const double inv_rho2_i = 1.0 / (rhoi * rhoi);
-      const double* si = &sp[i * K];
-      Vec<D> acc = g;
-      double rate = 0.0;
-      Grad grad_v = Grad::Zero();
-      double diffusion_rate[K] = {};
-      Vec<D> f_coulomb = Vec<D>::Zero();  // Σ of the Coulomb walls' normal pushes
-      Vec<D> normal = Vec<D>::Zero();     // Σ of the neighbouring wall particles' normals
-      double mu = 0.0;
-      grid.for_each_within(i, x, support2, [&](std::size_t j, double r2) {
-        const std::uint8_t pj = phase[j];
-        if (pj != kSoilPhase && pj != kWallPhase && !((coupling || seepage) && pj == kWaterPhase)) return;
-        const Vec<D> xij = xi - x[j];
-        const double r = std::sqrt(r2);
-        const double f = kernel.grad_factor(r);
-        if (pj == kWaterPhase && seepage) {
-          // The reaction of the water's p∇n pull and drag (seepage_coupling.hpp): water j is
-          // accelerated by pf x_ji + df v_ji, so this particle by −(m_w/mₛ) times that. Summed
-          // over the water around it, the pull's reaction is the skeleton's −(1 − n)∇p.
-          const Vec<D> vij = vi - vp[j];
-          const double vol_i = mat.mass / rhoi;
-          const double pf = seepage->pressure_factor(p[j], rp[j], porosity[i], vol_i, f);
-          const double beta = seepage->beta(mat.seepage, porosity[i], vij.norm());
-          const double relax = physics::SeepageCoupling::relaxation(dt * (drag[i] + drag[j]));
-          const double df = physics::SeepageCoupling::drag_factor(beta, vol_i, kernel.w(r), rp[j], relax);
-          acc += (seepage->water_mass / mat.mass) * (pf * xij + df * vij);
-          return;
-        }
-        if (pj == kWaterPhase) {
-          // The reaction of the water's acceleration x_ji · factor, on the soil's mass.
-          const double gate = share ? physics::SoilWaterInterface::separation_gate(share[j], share[i]) : 0.0;
-          const double factor = coupling->water_factor(pterm[j], pterm[i], rp[j], (vi - vp[j]).dot(xij), r2, r, f, gate);
-          acc += (coupling->water_mass / mat.mass * factor) * xij;
-          return;
-        }
-        const Vec<D> grad_w = f * xij;
-        const double* sj = &sp[j * K];
-        if (pj == kSoilPhase) {
-          const SoilMaterial& mj = soil.materials[body[j]];
-          const double rhoj = rp[j];
-          const double vol_j = mj.mass / rhoj;
-          const Vec<D> vij = vi - vp[j];
-          acc += mj.mass * (physics::stress_dot<D>(si, grad_w) * inv_rho2_i +
-                            physics::stress_dot<D>(sj, grad_w) * (1.0 / (rhoj * rhoj)));
-          acc -= (mj.mass * av.pi(vij.dot(xij), r2, 0.5 * (mat.c_p + mj.c_p), 0.5 * (rhoi + rhoj))) * grad_w;
-          if (artificial) {
-            const double fn = physics::artificial_stress_factor(kernel.w(r), w_dp, soil.artificial_stress_exponent);
-            acc += (mj.mass * fn) * (physics::stress_dot<D>(&art[i * K], grad_w) + physics::stress_dot<D>(&art[j * K], grad_w));
-          }
-          rate += physics::continuity_rate<D>(mj.mass, vij, grad_w);
-          grad_v -= vol_j * vij * grad_w.transpose();
-          if (pore) acc += pore->pore_factor(pterm[i], pterm[j], f, mat.mass) * xij;
-          if (diffusion.coefficient > 0.0 && sgrad) {
-            diffusion.add_consistent(diffusion_rate, si, sj, &sgrad[i * K * D], &sgrad[j * K * D], xij, f, r, vol_j);
-          } else if (diffusion.coefficient > 0.0) {
-            const double geo = unit_weight * (xi[sph::kVertical] - x[j][sph::kVertical]);
-            diffusion.add(diffusion_rate, si, sj, geo, mat.k0, f, r, vol_j);
-          }
-          return;
-        }
-        // A wall particle: it stands in for soil of this particle's own mass and density.
-        const SoilWallContact& contact = soil.walls[body[j]];
-        const double m = mat.mass;
-        const Vec<D> fw = m * inv_rho2_i * (physics::stress_dot<D>(si, grad_w) + physics::stress_dot<D>(sj, grad_w));
-        const Vec<D>& nj = wall_normal[j];
-        normal += nj;
-        rate += physics::continuity_rate<D>(m, vi, grad_w);  // the wall itself is at rest
-        acc += repulsion.factor(r) * xij;
-        if (pore) acc += pore->pore_factor(pterm[i], pore->pore_term(x[j][sph::kVertical]), f, m) * xij;
-        // The wall stands in for the pore water it cuts off, as if it pulled like water (at its
-        // Adami pressure), so that the pull's reactions keep their full kernel support.
-        if (seepage) {
-          acc += (seepage->water_mass / m * seepage->pressure_factor(p[j], rp[j], porosity[i], m / rhoi, f)) * xij;
-        }
-        const Vec<D> vij = vi - vw[j];
-        if (contact.contact == scene::WallContact::NoSlip) {
-          // No-slip: the mirrored velocity enters the velocity gradient and the viscosity whole
-          // (as for water on a no-slip wall).
-          acc += fw - (m * av.pi(vij.dot(xij), r2, mat.c_p, rhoi)) * grad_w;
-          grad_v -= (m / rhoi) * vij * grad_w.transpose();
-          return;
-        }
-        // Free-slip and Coulomb: the wall pushes along its normal and resists only approach, so
-        // sliding over the wall's particles is neither lifted nor dragged by the viscosity.
-        const Vec<D> v_normal = vij.dot(nj) * nj;
-        acc -= (m * av.pi(v_normal.dot(xij), r2, mat.c_p, rhoi)) * grad_w;
-        const Vec<D> push = fw.dot(nj) * nj;
-        grad_v -= (m / rhoi) * v_normal * grad_w.transpose();
-        if (contact.contact == scene::WallContact::Coulomb) {
-          f_coulomb += push;
-          mu = std::max(mu, contact.mu);
-        } else {
-          acc += push;
-        }
-      });
+  template <typename M>
+  void continuum(const M& law, const SoilMaterial& mat, std::uint8_t body) {
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t i = 0; i < store_.size(); ++i) {
+      if (phase_[i] != kSoilPhase || body_[i] != body) continue;
+      const interactions::SoilParticle<D> s = particle<M>(i, mat);
+      interactions::SoilSums<D> sums;
+      sums.acc = config_.gravity;
+      soil_soil_.gather(s, lists_.group(i, kListSoil), sums);
+      soil_wall_.gather(s, lists_.group(i, kListWall), sums);
+      if (coupling_) interface_.gather(s, lists_.group(i, kListWater), sums.acc);
+      if (seepage_) seepage_water_.gather(s, lists_.group(i, kListWater), sums.acc);
+      Vec acc = sums.acc;
       // A Coulomb wall is a contact: it pushes and never pulls. A net pull (soil in tension at
       // the wall) is dropped and the soil may leave the wall; where it pushes, friction resists
       // the slip tangential to the push. The test is on the particle's sum, not pair by pair:
       // the pairs' shear parts cancel only between opposite neighbours.
-      const double push = f_coulomb.norm();
-      if (push > 0.0 && f_coulomb.dot(normal) > 0.0) {
-        acc += f_coulomb;
-        const Vec<D> n_hat = f_coulomb / push;
-        acc += physics::coulomb_friction<D>(vi - vi.dot(n_hat) * n_hat, push, mu, dt);
+      const double push = sums.f_coulomb.norm();
+      if (push > 0.0 && sums.f_coulomb.dot(sums.normal) > 0.0) {
+        acc += sums.f_coulomb;
+        const Vec n_hat = sums.f_coulomb / push;
+        acc += physics::coulomb_friction<D>(s.v - s.v.dot(n_hat) * n_hat, push, sums.mu, dt_);
       }
-      a[i] = acc.template cast<float>();
-      drho[i] = static_cast<float>(rate);
-
-
-      const physics::MaterialRate r = law.rates(physics::unpack_stress<D>(si), physics::embed_gradient<D>(grad_v));
-      double* dsi = &ds[i * K];
+      a_[i] = acc.template cast<float>();
+      drho_[i] = static_cast<float>(sums.rate);
+      const physics::MaterialRate r = law.rates(physics::unpack_stress<D>(s.stress), physics::embed_gradient<D>(sums.grad_v));
+      double* dsi = &ds_[i * K];
       physics::pack_stress<D>(r.stress_rate, dsi);
       if constexpr (M::kSkeleton) {
-        for (int c = 0; c < K; ++c) dsi[c] += diffusion_rate[c];
+        for (int c = 0; c < K; ++c) dsi[c] += sums.diffusion_rate[c];
       }
-      dep[i] = r.plastic_rate;
+      dep_[i] = r.plastic_rate;
     }
-  };
+  }
 
   // A rigid slide moves as one body: no stress, no density change; prescribed, it takes its
   // keyframes' acceleration, which feeds the water's p̂ on it (moving wall); sliding freely,
   // only the water's reaction here, the body's gravity and wall contact coming with the sum
   // over its particles (rigid_body_contact.hpp).
-  auto rigid_rates = [&](const physics::RigidSlide& rigid, const SoilMaterial& mat, std::uint8_t slide) {
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (phase[i] != kSoilPhase || body[i] != slide) continue;
-      drho[i] = 0.0;
-      for (int c = 0; c < K; ++c) ds[i * K + c] = 0.0;
-      dep[i] = 0.0;
-      if (!rigid.free_sliding) {
-        a[i] = rigid.motion.acceleration(time).template head<D>().template cast<float>();
+  void rigid(const physics::RigidSlide& law, const SoilMaterial& mat, std::uint8_t body) {
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (std::size_t i = 0; i < store_.size(); ++i) {
+      if (phase_[i] != kSoilPhase || body_[i] != body) continue;
+      drho_[i] = 0.0;
+      for (int c = 0; c < K; ++c) ds_[i * K + c] = 0.0;
+      dep_[i] = 0.0;
+      if (!law.free_sliding) {
+        a_[i] = law.motion.acceleration(time_).template head<D>().template cast<float>();
         continue;
       }
-      Vec<D> acc = Vec<D>::Zero();
-      if (coupling) {
-        grid.for_each_neighbour(i, [&](std::size_t j) {
-          if (phase[j] != kWaterPhase) return;
-          const Vec<D> xij = x[i] - x[j];
-          const double r2 = xij.squaredNorm();
-          if (r2 >= support2) return;
-          const double r = std::sqrt(r2);
-          const double gate = share ? physics::SoilWaterInterface::separation_gate(share[j], share[i]) : 0.0;
-          const double factor = coupling->water_factor(pterm[j], pterm[i], rp[j], (vp[i] - vp[j]).dot(xij), r2, r,
-                                                       kernel.grad_factor(r), gate);
-          acc += (coupling->water_mass / mat.mass * factor) * xij;
-        });
-      }
-      a[i] = acc.template cast<float>();
+      Vec acc = Vec::Zero();
+      if (coupling_) interface_.gather(particle<physics::RigidSlide>(i, mat), lists_.group(i, kListWater), acc);
+      a_[i] = acc.template cast<float>();
     }
-  };
-
-  // One slide at a time, its law chosen once (physics/slide_material.hpp): a body without a
-  // stress moves as one; the others gather from soil, walls and water.
-  for (std::size_t b = 0; b < soil.materials.size(); ++b) {
-    const SoilMaterial& mat = soil.materials[b];
-    const auto slide = static_cast<std::uint8_t>(b);
-    std::visit(
-        [&]<typename M>(const M& law) {
-          if constexpr (physics::has_state<M>(Field::Stress)) {
-            continuum_rates(law, mat, slide);
-          } else {
-            rigid_rates(law, mat, slide);
-          }
-        },
-        mat.law);
   }
-}
+
+  const Config<D>& config_;
+  const Kernel& kernel_;
+  sph::ParticleStore<D>& store_;
+  const Lists<D>& lists_;
+  double dt_, time_;
+  int threads_;
+  const physics::SoilWaterInterface* coupling_;
+  const physics::SeepageCoupling* seepage_;
+  double support2_;
+  const Vec* x_;
+  const Vec* vp_;
+  const double* rp_;
+  const double* sp_;
+  const float* pterm_;
+  const double* p_;
+  const double* porosity_;
+  const std::uint8_t* phase_;
+  const std::uint8_t* body_;
+  sph::VecF<D>* a_;
+  float* drho_;
+  double* ds_;
+  double* dep_;
+  double* sgrad_;
+  interactions::SoilSoil<D, Kernel> soil_soil_;
+  interactions::SoilWall<D, Kernel> soil_wall_;
+  interactions::SoilWaterInterface<D, Kernel> interface_;
+  interactions::SoilWaterSeepage<D, Kernel> seepage_water_;
+};
 
 // One slide's half kick of the state its law keeps (physics/slide_material.hpp): σ ←
 // update(σ, σ̇, ½Δt, ρ) (the return mapping follows a Drucker–Prager update; a Bingham fluid's
