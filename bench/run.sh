@@ -11,6 +11,9 @@
 #                                # pressure at 3 resolutions each, throughput and memory; about 27 minutes)
 #   bash bench/run.sh v6         # V6, the solitary wave's crest loss and celerity at h/dx = 13 and 25
 #                                # (bench/v6_solitary.py; about 10 minutes)
+#   bash bench/run.sh v11        # V11, the Lobovský et al. (2014) dam break: front speed and the wall
+#                                # pressure at 3, 15, 30, 80 mm against the measurements, H/dx = 30, 60,
+#                                # 120 (bench/v11_lobovsky.py; about 12 minutes)
 #   bash bench/run.sh soil       # the soil benchmarks (bench/soil_bench.py: V4 run-out and deposit
 #                                # edge at 4 resolutions, the V5 aspect-ratio sweep; about 20 minutes)
 #   bash bench/run.sh v2-long    # V2's surge front to T = 9.6 against both column sizes of Martin &
@@ -63,6 +66,9 @@ elif [[ "${1:-}" == soil ]]; then
 elif [[ "${1:-}" == v6 ]]; then
   shift
   /usr/bin/python3 bench/v6_solitary.py --solver build/release/solver/landslide-solve "$@"
+elif [[ "${1:-}" == v11 ]]; then
+  shift
+  /usr/bin/python3 bench/v11_lobovsky.py --solver build/release/solver/landslide-solve "$@"
 elif [[ "${1:-}" == water ]]; then
   shift
   /usr/bin/python3 bench/water_bench.py --solver build/release/solver/landslide-solve "$@"

@@ -22,11 +22,12 @@ std::vector<fs::path> bundled_scenes() {
   return out;
 }
 
-TEST(SceneFile, AllSevenBundledScenesExist) {
+TEST(SceneFile, AllEightBundledScenesExist) {
   std::vector<std::string> names;
   for (const auto& p : bundled_scenes()) names.push_back(p.stem().string());
-  for (const char* expected : {"hydrostatic_tank", "dam_break_martin_moyce", "dam_break_buchner", "solitary_wave",
-                               "column_collapse_bui2008", "slow_slide_submerged", "fast_slide_subaerial"}) {
+  for (const char* expected : {"hydrostatic_tank", "dam_break_martin_moyce", "dam_break_buchner", "dam_break_lobovsky",
+                               "solitary_wave", "column_collapse_bui2008", "slow_slide_submerged",
+                               "fast_slide_subaerial"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   }
 }

@@ -1,4 +1,4 @@
-// Water validation cases V1, V2, V3, V6 and hard case H6 at coarse resolution, against the
+// Water validation cases V1, V2, V3, V6, V11 and hard case H6 at coarse resolution, against the
 // analytic solutions, the reference data and two peer simulations in tests/data. The fine
 // versions are in bench/.
 #include <gtest/gtest.h>
@@ -241,6 +241,33 @@ TEST(V6SolitaryWave, AmplitudeAndCelerity) {
   EXPECT_NEAR(celerity / c, 1.0, 0.03);
   EXPECT_NEAR(a5 / a, 1.0, 0.05);
   EXPECT_NEAR(a5 / a3, 1.0, 0.05);
+}
+
+// V11: Lobovský et al. (2014), H = 300 mm, coarse H/dx = 30 to t·sqrt(g/H) = 2.86: the surge
+// reaches the far wall when the experiment's does. The impact (p/(ρgH) first above 0.1) at
+// the 3 mm sensor against their digitised curve (2.427), at 15 mm inside the rise of the band
+// of their repeats (its 97.5 % and 2.5 % curves pass 0.1 at 2.433 and 2.487), each with 0.03
+// for the coarse spacing. Measured here: 2.451 at both; 2.416 and 2.419 at H/dx = 60
+// (bench/v11_lobovsky.py). Over-damped water (`water.viscosity.alpha=1`) has not arrived yet.
+// The front's speed and the plateau are reported by the bench, not gated (docs/solver.md).
+TEST(V11Lobovsky, SurgeReachesTheWallWhenTheExperimentsDoes) {
+  const auto r = run_scene("scenes/dam_break_lobovsky.yaml", {"resolution.dx=0.01", "run.end_time=0.5",
+                                                             "run.output_interval=0"});
+  ASSERT_EQ(r.outcome.status, sim::RunStatus::Completed) << r.outcome.diagnostic->message();
+  const double h = 0.3, ts = std::sqrt(9.81 / h), ps = 1000 * 9.81 * h;
+  auto impact = [&](const std::string& sensor) {
+    const auto& s = r.series(sensor);
+    for (std::size_t k = 0; k < s.t.size(); ++k) {
+      if (s.values[k] / ps > 0.1) return s.t[k] * ts;
+    }
+    return -1.0;
+  };
+  const double at3 = impact("s3mm"), at15 = impact("s15mm");
+  RecordProperty("impact_3mm", std::to_string(at3));
+  RecordProperty("impact_15mm", std::to_string(at15));
+  EXPECT_NEAR(at3, 2.427, 0.03);
+  EXPECT_GT(at15, 2.433 - 0.03);
+  EXPECT_LT(at15, 2.487 + 0.03);
 }
 
 }  // namespace
