@@ -26,7 +26,7 @@ SOIL_PHASE = 1  # scene::Phase::Soil as written to snapshots
 
 
 def yield_constants(friction_deg, cohesion):
-    """α_φ and k_c of the plane-strain Drucker–Prager fit to Mohr–Coulomb (MODEL.md §1.3)."""
+    """α_φ and k_c of the plane-strain Drucker–Prager fit to Mohr–Coulomb (docs/physics.md §1.3)."""
     t = math.tan(math.radians(friction_deg))
     root = math.sqrt(9.0 + 12.0 * t * t)
     return t / root, 3.0 * cohesion / root

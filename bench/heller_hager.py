@@ -2,7 +2,7 @@
 the V7 sweep's slide scenes built from scenes/fast_slide_subaerial.yaml.
 
 P = F S^(1/2) M^(1/4) cos(6a/7)^(1/2), F = V_s/sqrt(g h), S = s/h, M = m_s/(rho_w b h^2) (bulk slide
-mass per metre of width), a_M/h = (4/9) P^(4/5), published scatter +-30 % (MODEL.md section 3, rows 5
+mass per metre of width), a_M/h = (4/9) P^(4/5), published scatter +-30 % (docs/physics.md §3, rows 5
 and 5b give the validity box checked here).
 """
 import math

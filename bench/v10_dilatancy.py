@@ -1,5 +1,5 @@
 """V10: the dilatancy study. The slow submerged slide (V8) and the fast subaerial slide (V9) at
-psi = 0, phi/3, phi/2 and phi under both plastic-potential forms (MODEL.md section 1.3: Bui et al.
+psi = 0, phi/3, phi/2 and phi under both plastic-potential forms (docs/physics.md §1.3: Bui et al.
 2008's g = sqrt(J2) + 3 I1 sin(psi), and g = sqrt(J2) + alpha_psi I1 with the plane-strain alpha_psi);
 psi = 0 is the same run under both. Each run: the slide front against time, the deposit's thickness,
 the largest crest (and, for the slow slide, the deepest trough) and the soil's volumetric strain

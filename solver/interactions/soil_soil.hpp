@@ -1,6 +1,6 @@
 #pragma once
 // Soil–soil: what a soil particle i gathers from the soil particles j within its support
-// (Bui et al. 2008, Int. J. Numer. Anal. Meth. Geomech. 32:1537; MODEL.md §1.3, §1.5):
+// (Bui et al. 2008, Int. J. Numer. Anal. Meth. Geomech. 32:1537; docs/physics.md §1.3, §1.5):
 //   dvᵢ/dt ⊃ Σⱼ mⱼ (σᵢ/ρᵢ² + σⱼ/ρⱼ² − Πᵢⱼ I + fⁿᵢⱼ (Rᵢ + Rⱼ))·∇ᵢWᵢⱼ
 //            artificial_viscosity.hpp (α_Π, β = 0), artificial_stress.hpp (Rᵢ, fⁿᵢⱼ = (Wᵢⱼ/W(Δx))ⁿ)
 //          ⊃ the pore pressure's push on a skeleton (interface coupling, soil_water_coupling.hpp)

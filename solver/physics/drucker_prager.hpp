@@ -1,6 +1,6 @@
 #pragma once
 // Drucker–Prager elastic–perfectly plastic soil (Bui et al. 2008, Int. J. Numer. Anal. Meth.
-// Geomech. 32:1537; MODEL.md §1.3), tension positive:
+// Geomech. 32:1537; docs/physics.md §1.3), tension positive:
 //   yield        f = √J2 + α_φ I1 − k_c,
 //   plane-strain Mohr–Coulomb fit  α_φ = tanφ/√(9 + 12 tan²φ),  k_c = 3c/√(9 + 12 tan²φ),
 //   potential    g = √J2 + α_ψ I1 with α_ψ = 3 sinψ (Bui 2008) or tanψ/√(9 + 12 tan²ψ)

@@ -3,7 +3,7 @@
 //   σ̇ᵉ = 2G ė + K ε̇_kk I,   ė = ε̇ − (ε̇_kk/3) I,
 //   K = E / (3(1 − 2ν)),  G = E / (2(1 + ν)),
 // with the P-wave modulus M = K + 4G/3 setting the soil sound speed c_P = √(M/ρ) that
-// limits the time step (MODEL.md §1.6).
+// limits the time step (docs/physics.md §1.6).
 #include <cmath>
 
 #include "physics/stress_tensor.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Seepage (mixture) coupling between water and a permeable soil slide, MODEL.md §1.4 option A
+// Seepage (mixture) coupling between water and a permeable soil slide, docs/physics.md §1.4 option A
 // (Bui, Sako & Fukagawa 2007; Bui & Fukagawa 2013). Water and soil are interpenetrating
 // particle sets; per unit mixture volume
 //   water: n ρ_w dv_w/dt = −n ∇p + n ρ_w g − F_d          (+ the water's own viscosity)

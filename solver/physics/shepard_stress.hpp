@@ -1,6 +1,6 @@
 #pragma once
 // Shepard re-interpolation of the soil stress, a stress regularisation applied every N steps
-// (MODEL.md §1.3; Nguyen et al. 2017, Landslides 14:69–81, use MLS or Shepard filters so):
+// (docs/physics.md §1.3; Nguyen et al. 2017, Landslides 14:69–81, use MLS or Shepard filters so):
 //   σ̃ᵢ = Σⱼ σⱼ Vⱼ Wᵢⱼ / Σⱼ Vⱼ Wᵢⱼ,   Vⱼ = mⱼ/ρⱼ,
 // over the particles of i's own slide within the kernel support, i itself included (W(0)).
 // Zero-order consistent: a uniform stress is kept exactly. A checkerboard is averaged away,

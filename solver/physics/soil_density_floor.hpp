@@ -16,7 +16,7 @@
 // gradients at 1/κ = 4 lattice volumes. κ = 0.25 sits below the lowest soil density in any
 // snapshot of the report's runs (0.306 ρₛ₀, splash thrown off the fast slide, which stops
 // thinning once it is alone); three of them rerun with it gave identical summaries. Ours;
-// tiSPHi clamps soil at ρₛ₀ itself (MODEL.md §4), which would change every loosening slide.
+// tiSPHi clamps soil at ρₛ₀ itself (docs/physics.md §4), which would change every loosening slide.
 #include <algorithm>
 
 namespace landslide::physics {

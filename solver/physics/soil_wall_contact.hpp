@@ -1,5 +1,5 @@
 #pragma once
-// Soil against a wall of dummy particles (MODEL.md §1.5). The wall particles carry the stress
+// Soil against a wall of dummy particles (docs/physics.md §1.5). The wall particles carry the stress
 // extrapolated from the soil (Adami-type, with the gravity correction on the normal stresses):
 //   σ_w = [Σ_s σ_s W_ws − I (g·Σ_s ρ_s (x_w − x_s) W_ws)] / Σ_s W_ws,
 // and each wall pair pushes the soil particle with f_w = m (σᵢ + σ_w)/ρᵢ² ∇ᵢW. With n_w the

@@ -1,6 +1,6 @@
 #pragma once
 // Interface (pressure-continuity) coupling between water and an impermeable soil slide,
-// MODEL.md §1.4 option B. The soil is a moving wall for the water and the water presses on
+// docs/physics.md §1.4 option B. The soil is a moving wall for the water and the water presses on
 // the soil's skeleton, through one pair force used by both sides:
 //   p̂ₛ  = [Σ_w p_w W_sw + (g − aₛ)·Σ_w ρ_w (xₛ − x_w) W_sw] / Σ_w W_sw,  ρ̂ₛ = ρ(p̂ₛ) from the EOS
 //         (Adami, Hu & Adams 2012, JCP 231:7057: a wall moving with the soil particle's own

@@ -1,6 +1,6 @@
 #pragma once
-// Stress diffusion against checkerboard stress in soil (SPHinXsys `StressDiffusion`; MODEL.md
-// §1.3), the pair contribution to dσᵢ/dt:
+// Stress diffusion against checkerboard stress in soil (SPHinXsys `StressDiffusion`;
+// docs/physics.md §1.3), the pair contribution to dσᵢ/dt:
 //   2ζ h c_s Vⱼ [σᵢ − σⱼ − Δσ_geo] (∂W/∂r) / (r + 0.01h),
 //   Δσ_geo = ρ0 |g| (yᵢ − yⱼ) diag(K0, 1, K0)  (the lithostatic gradient is not diffused),
 // with ∂W/∂r = F r for ∇ᵢWᵢⱼ = F xᵢⱼ. Works on packed stresses (stress_tensor.hpp).

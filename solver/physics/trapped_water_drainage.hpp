@@ -1,5 +1,5 @@
 #pragma once
-// Drainage of water that a slide has closed round, under the interface coupling (MODEL.md §1.4
+// Drainage of water that a slide has closed round, under the interface coupling (docs/physics.md §1.4
 // option B, soil_water_coupling.hpp). That coupling treats the slide as impermeable, so a water
 // particle the soil has closed round on every side is held where it is: the unlike-pair
 // separation pushes it from every side and the pushes cancel (docs/solver.md: 1–2 such particles

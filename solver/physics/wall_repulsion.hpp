@@ -1,6 +1,6 @@
 #pragma once
 // Short-range wall repulsion, a safety net under the Adami boundary (after Monaghan & Kajtar
-// 2009, in the form of MODEL.md §1.5): for a fluid particle closer to a wall particle than
+// 2009, in the form of docs/physics.md §1.5): for a fluid particle closer to a wall particle than
 // the lattice spacing Δp, an acceleration along xᵢⱼ
 //   a = 0.01 c0² χ(r) f(q) / r,   χ = 1 − r/Δp,   q = 2r/Δp,
 //   f = 2/3 (q < 2/3),  2q − 3/2 q² (2/3 ≤ q < 1),  ½ (2 − q)² (1 ≤ q < 2).

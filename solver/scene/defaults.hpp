@@ -1,5 +1,5 @@
 #pragma once
-// The validated defaults, in one place. Values follow docs/physics (MODEL.md §5); every
+// The validated defaults, in one place. Values follow docs/physics.md §5; every
 // field the schema calls "Default X" takes its X from here.
 #include "scene/scene.hpp"
 
@@ -34,7 +34,7 @@ inline constexpr double artificial_stress_epsilon = 0.3;
 inline constexpr double artificial_stress_exponent = 4.0;
 inline constexpr int sort_interval = 10;
 inline constexpr int shepard_interval = 20;  // steps between Shepard stress filters (our choice; docs/solver.md)
-// Sound speed: c0 = max(factor · U_max, factor · sqrt(g H)), MODEL.md §1.2.
+// Sound speed: c0 = max(factor · U_max, factor · sqrt(g H)), docs/physics.md §1.2.
 inline constexpr double sound_speed_factor = 10.0;
 
 }  // namespace landslide::scene::defaults

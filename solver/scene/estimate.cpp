@@ -161,7 +161,7 @@ Estimate estimate_cost(Checker& c, const Scene& s, const Limits& limits, const M
     }
   }
 
-  // Time-step limits of the active materials only (MODEL.md §1.6).
+  // Time-step limits of the active materials only (docs/physics.md §1.6).
   const double h = e.smoothing_length;
   const double u = expected_max_speed(s);
   const double cfl = s.numerics.cfl;

@@ -33,9 +33,9 @@ struct MemoryModel {
 double column_height(const Scene& s);
 // The water sound speed the solver will use: the scene's, or max(10 U_max, 10 sqrt(g H)).
 double water_sound_speed(const Scene& s);
-// U_max estimate used for c0 (MODEL.md §1.2): dam-break front, wave celerity, slide impact.
+// U_max estimate used for c0 (docs/physics.md §1.2): dam-break front, wave celerity, slide impact.
 double expected_max_speed(const Scene& s);
-// P-wave speed sqrt((K + 4G/3)/ρ) of a Drucker–Prager soil (MODEL.md §1.3).
+// P-wave speed sqrt((K + 4G/3)/ρ) of a Drucker–Prager soil (docs/physics.md §1.3).
 double p_wave_speed(const DruckerPrager& m);
 // A Bingham slide's weakly compressible sound speed: the water's c0 where there is water (one
 // speed for both fluids), else 10 U_max.

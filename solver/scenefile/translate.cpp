@@ -202,7 +202,7 @@ bool water_meets_soil_at_an_interface(const scene::Scene& s) {
 }
 
 // XSPH by default only where water meets a deforming soil slide under the interface coupling:
-// there it keeps the water from streaming into the slide (MODEL.md §4); elsewhere it would
+// there it keeps the water from streaming into the slide (docs/physics.md §4); elsewhere it would
 // only smooth the flow (the Buchner plateau falls from 0.36 to 0.28 ρgH with it).
 double default_xsph_epsilon(const scene::Scene& s) {
   return water_meets_soil_at_an_interface(s) ? d::xsph_epsilon_interface : 0.0;

@@ -1,5 +1,5 @@
 #pragma once
-// Initial stress by damped elastic settling (INITIAL_STRESS_SETTLE; MODEL.md §1.3, "gravity
+// Initial stress by damped elastic settling (INITIAL_STRESS_SETTLE; docs/physics.md §1.3, "gravity
 // loading with viscous damping until kinetic energy ≈ 0", Bui et al. 2008, Nguyen et al. 2017).
 //
 // The geostatic K0 stress is exact only for a level layer: in a wedge on a slope, or near a

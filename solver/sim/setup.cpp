@@ -90,7 +90,7 @@ std::optional<std::string> unsupported(const scene::Scene& s) {
 
 namespace {
 
-// Artificial stress: on when asked, else when any slide is cohesive (MODEL.md §1.3).
+// Artificial stress: on when asked, else when any slide is cohesive (docs/physics.md §1.3).
 bool wants_artificial_stress(const scene::Scene& s) {
   return s.numerics.artificial_stress.value_or(scene::has_cohesive_slide(s));
 }
@@ -150,7 +150,7 @@ SoilModel soil_model(const scene::Scene& s, double dx) {
   return m;
 }
 
-// Geostatic K0 stress (MODEL.md §1.3): σ_yy = ρ g (y − y_top), σ_xx = σ_zz = K0 σ_yy, with
+// Geostatic K0 stress (docs/physics.md §1.3): σ_yy = ρ g (y − y_top), σ_xx = σ_zz = K0 σ_yy, with
 // y_top the top of the slide's own particle column (the lattice keeps columns exact). With
 // water in the scene the stress is effective and the unit weight below the still-water level
 // d is the buoyant one: σ_yy = −g [ρ (y_top − y) − ρ_w (min(y_top, d) − y)⁺] (under the seepage

@@ -1,5 +1,5 @@
 #pragma once
-// The soil half of an evaluation (Bui et al. 2008; MODEL.md §1.3, §1.5), used by
+// The soil half of an evaluation (Bui et al. 2008; docs/physics.md §1.3, §1.5), used by
 // Simulation::evaluate when the plan has soil:
 //   1. wall particles take the stress and no-slip velocity extrapolated from the soil
 //      (soil_wall_contact.hpp),

@@ -1,7 +1,7 @@
 # A low heap of dense sand (φ = 40°, faces at 21.8°) on the floor of a tank under 0.6 m of still
 # water: it must stay put and make no wave. It starts from the effective geostatic stress (the
 # buoyant unit weight) and is held up by the pore pressure, the interface coupling's submerged
-# soil (MODEL.md §1.3, §1.4). Used by tests/validation/coupling_validation_test.cpp.
+# soil (docs/physics.md §1.3, §1.4). Used by tests/validation/coupling_validation_test.cpp.
 name: submerged_heap
 dimension: 2
 domain:

@@ -55,7 +55,7 @@ TEST(LinearElasticity, ModuliAndPWaveSpeedOfTheBuiColumn) {
   const ElasticModuli e = ElasticModuli::from_young(5.84e6, 0.3);
   EXPECT_NEAR(e.bulk, 5.84e6 / 1.2, 1.0);
   EXPECT_NEAR(e.shear, 5.84e6 / 2.6, 1.0);
-  EXPECT_NEAR(e.p_wave_speed(2040.0), 62.1, 0.05);  // MODEL.md §1.3: 62.1 m/s
+  EXPECT_NEAR(e.p_wave_speed(2040.0), 62.1, 0.05);  // docs/physics.md §1.3: 62.1 m/s
   // A uniaxial compression rate ε̇_xx = −1 gives σ̇_xx = −M, σ̇_yy = σ̇_zz = −λ.
   Tensor3 rate = Tensor3::Zero();
   rate(0, 0) = -1.0;

@@ -199,7 +199,7 @@ TEST(Estimate, HydrostaticTankByHand) {
 }
 
 TEST(Estimate, SoilPWaveSpeedOfTheBuiColumn) {
-  // MODEL.md §1.3: E = 5.84 MPa, ν = 0.3, ρ = 2040 kg/m^3 give c_P = 62.1 m/s.
+  // docs/physics.md §1.3: E = 5.84 MPa, ν = 0.3, ρ = 2040 kg/m^3 give c_P = 62.1 m/s.
   scene::DruckerPrager m;
   m.youngs_modulus = 5.84e6;
   m.poisson_ratio = 0.3;

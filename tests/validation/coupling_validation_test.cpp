@@ -1,4 +1,4 @@
-// Soil–water interface coupling (MODEL.md §1.4 option B) at coarse resolution: the bundled fast
+// Soil–water interface coupling (docs/physics.md §1.4 option B) at coarse resolution: the bundled fast
 // subaerial slide (V9) makes a wave of Heller & Hager's size, the water stops the slide and
 // no water ends up inside it; a submerged stable heap stays put; the hard cases H1 and
 // H5 run stably. The finer runs are in bench/ (bash bench/run.sh coupled).

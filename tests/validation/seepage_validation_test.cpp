@@ -1,4 +1,4 @@
-// The seepage coupling (MODEL.md §1.4 option A, physics/seepage_coupling.hpp) at coarse
+// The seepage coupling (docs/physics.md §1.4 option A, physics/seepage_coupling.hpp) at coarse
 // resolution: the bundled fast slide as Fritz's permeable granulate (n = 0.39, 4 mm grains, so
 // Ergun's drag) makes Heller & Hager's wave and lets water into its pores; a stable heap with
 // water in its pores stays nearly put; and what the coupling refuses, with the field named.
