@@ -140,7 +140,7 @@ def _v7_spread():
 
 def _v10(v10):
     out = ["## V10: dilatancy study", "",
-           "Both paper cases at ψ = 0, φ/3, φ/2 and φ under both plastic-potential forms (MODEL.md §1.3); "
+           "Both paper cases at ψ = 0, φ/3, φ/2 and φ under both plastic-potential forms (docs/physics.md §1.3); "
            "ψ = 0 is one run for both. Run-out: the travel of the slide's leading edge on its bed, the third "
            "particle from the front among the soil within 3Δx of the bed (measured vertically), so that grains "
            "riding the wave or thrown into the air do not count, nor one or two strays on the bed (since "
@@ -149,7 +149,7 @@ def _v10(v10):
            "continuity density also falls wherever grains move apart, so a slide that spreads into a thin "
            "sheet or throws grains shows some at ψ = 0 too: compare the rows with each other, not with zero. "
            "The paper's finding to reproduce: the associated rule (ψ = φ) dilates unphysically. Each case "
-           "is run under both couplings (MODEL.md §1.4: the interface coupling's impermeable slide, the seepage "
+           "is run under both couplings (docs/physics.md §1.4: the interface coupling's impermeable slide, the seepage "
            "coupling's permeable skeleton with water particles in its pores). A run the solver stopped shows "
            "the guard's diagnostic in its row instead of numbers.", ""]
     for key, rows in v10.items():
@@ -231,6 +231,25 @@ def _drained_total(report):
     return ", ".join(parts)
 
 
+def _water(rows):
+    out = ["## Water cases against their restated targets (V2, V3, V11)", "",
+           "From the water benchmarks' committed results (`bash bench/run.sh v2-long`, `water`, `peers`, `v11`; "
+           "bench/water_scores.py states each target). V2 is scored run 0.175 later in T, the release delay the "
+           "comparison literature applies; V3's plateau against the converged peer simulation, the measurement "
+           "beside it; V11 against Lobovský et al.'s (2014) repeats (tests/data/LOBOVSKY_2014.md; where its "
+           "front-speed and plateau targets ask more than the experiment's own record and a converged 2D "
+           "peer support: docs/notes/v11_lobovsky.md).", ""]
+    if not rows:
+        return out + ["No water benchmark results yet.", ""]
+    out += ["| case | measure | model | target | met |", "|---|---|---|---|---|"]
+    verdict = {True: "yes", False: "**no**", None: "—"}
+    for r in rows:
+        out.append(f"| {r['case']} | {r['measure']} | {r['model']} | {r['target']} | {verdict[r['met']]} |")
+    if any(r["case"] == "V11" for r in rows):
+        out += ["", "![V11 wall pressure](v11_lobovsky.png)"]
+    return out + [""]
+
+
 def markdown(report):
     quick = " (quick: coarser runs, not the report's figures)" if report["quick"] else ""
     lines = [
@@ -260,6 +279,7 @@ def markdown(report):
         "![V8 snapshots](v8_snapshots.png)", "", "![V8 gauges](v8_gauges.png)", "",
         "V9, the fast subaerial granular slide (`scenes/fast_slide_subaerial.yaml`, ψ = 0):", "",
         "![V9 snapshots](v9_snapshots.png)", "", "![V9 gauges](v9_gauges.png)", ""]
+    lines += _water(report.get("water", []))
     lines += _v7(report["v7"])
     lines += _v7_seepage(report["v7"], report["v7_seepage"])
     lines += _v7_fine(report.get("v7_fine", {}), report["v7"], report["v7_seepage"])

@@ -27,6 +27,7 @@ import argparse
 import datetime
 import json
 import os
+import shutil
 
 import h5py
 import numpy as np
@@ -34,6 +35,7 @@ import yaml
 
 import report_figures as figs
 import report_text
+import water_scores
 import v7_sweep
 import v10_dilatancy
 from bench_results import RESULTS, ROOT, cpu_model, run_scene
@@ -220,6 +222,14 @@ def speed_error_points(v7_rows, v7_seepage_rows, v7_fine):
     return points
 
 
+def water_cases():
+    """The water cases' scores from bench/results/, and V11's figure beside the report."""
+    figure = os.path.join(RESULTS, "v11_lobovsky.png")
+    if os.path.exists(figure):
+        shutil.copy(figure, os.path.join(OUT, "v11_lobovsky.png"))
+    return water_scores.gather()
+
+
 def rewrite_text():
     """README.md from the committed report.json, with the fine runs' sections read afresh from their
     own files (fine_runs.json, fine_v7.json), which later runs may have replaced, and speed against
@@ -233,6 +243,7 @@ def rewrite_text():
                 report[key] = json.load(f)
     report["speed_vs_error"] = speed_error_points(report["v7"]["rows"], report["v7_seepage"]["rows"],
                                                   report.get("v7_fine", {}))
+    report["water"] = water_cases()
     figs.speed_vs_error(report["speed_vs_error"], os.path.join(OUT, "speed_vs_error.png"))
     with open(os.path.join(OUT, "README.md"), "w") as f:
         f.write(report_text.markdown(report))
@@ -334,6 +345,7 @@ def main():
     points = speed_error_points(v7_rows, v7a_rows, report["v7_fine"])
     figs.speed_vs_error(points, os.path.join(OUT, "speed_vs_error.png"))
     report["speed_vs_error"] = points
+    report["water"] = water_cases()
 
     with open(os.path.join(OUT, "README.md"), "w") as f:
         f.write(report_text.markdown(report))

@@ -33,7 +33,7 @@ probes:
   - name: runout
     kind: PROBE_KIND_SLIDE_FRONT
   # The deposit's edge at 5 % of H0: the outermost particles run out as a chain one particle
-  # thick that grows longer as dx shrinks, where this edge converges (docs/solver.md).
+  # thick that grows longer as dx shrinks, where this edge converges (docs/notes/v4_column_runout.md).
   - name: deposit_edge
     kind: PROBE_KIND_SLIDE_FRONT
     min_thickness: 0.005

@@ -8,7 +8,7 @@
 # measurement's uncertainties, shift the sensor so; the 0.09 m length is from one version of
 # TrixiParticles' validation of this case, whose earlier versions use 9 mm. P1_centre is the
 # point at 0.16 m, where the model agrees with De Courcy et al.'s (2024) δ-SPH and both read a
-# third less than the measurement (docs/solver.md).
+# third less than the measurement (docs/notes/v3_buchner_p1.md).
 name: dam_break_buchner
 description: Dam break H = 0.6 m hitting the far wall; pressure at sensor P1 (V3).
 dimension: 2

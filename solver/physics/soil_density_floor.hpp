@@ -9,7 +9,7 @@
 // neighbours' strain rates and stresses follow its motion alone, and the run blows up. That
 // is how the slow slide (V8) at Δx = 1 cm with the drainage of trapped water stopped at
 // 1.76 s: a grain traded down into a pocket of loosened soil thinned from 412 kg/m³ at its
-// trade (1.7195 s) to 23 at 1.7605 s, and the water beside it ran away (docs/solver.md).
+// trade (1.7195 s) to 23 at 1.7605 s, and the water beside it ran away (docs/notes/water_enclosed_by_slide.md).
 // At κ ρₛ₀ the grains of a particle fill a quarter of their initial bulk volume, far looser
 // than any granular skeleton (a sand's loosest packing is about 0.8 of its densest), so the
 // floor is a numerical guard, not a model of loose soil: it bounds a neighbour's weight in the

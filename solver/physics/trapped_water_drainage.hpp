@@ -2,7 +2,7 @@
 // Drainage of water that a slide has closed round, under the interface coupling (docs/physics.md §1.4
 // option B, soil_water_coupling.hpp). That coupling treats the slide as impermeable, so a water
 // particle the soil has closed round on every side is held where it is: the unlike-pair
-// separation pushes it from every side and the pushes cancel (docs/solver.md: 1–2 such particles
+// separation pushes it from every side and the pushes cancel (docs/notes/water_enclosed_by_slide.md: 1–2 such particles
 // in the fine V8 and H1 runs). A real slide is permeable and a pocket of water smaller than Δx
 // drains out of it; the model cannot resolve that flow, so it moves the pocket out a lattice
 // site at a time. A water particle w is trapped when, over its neighbours within the kernel's

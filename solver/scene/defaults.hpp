@@ -33,7 +33,7 @@ inline constexpr double soil_density_floor = 0.25;  // κ of soil_density_floor.
 inline constexpr double artificial_stress_epsilon = 0.3;
 inline constexpr double artificial_stress_exponent = 4.0;
 inline constexpr int sort_interval = 10;
-inline constexpr int shepard_interval = 20;  // steps between Shepard stress filters (our choice; docs/solver.md)
+inline constexpr int shepard_interval = 20;  // steps between Shepard stress filters (our choice; docs/notes/soil_stress_regularisation.md)
 // Sound speed: c0 = max(factor · U_max, factor · sqrt(g H)), docs/physics.md §1.2.
 inline constexpr double sound_speed_factor = 10.0;
 

@@ -210,7 +210,7 @@ double default_xsph_epsilon(const scene::Scene& s) {
 
 // The gated separation by default at the same place: without it the phases interleave and
 // water ends up inside the slide (117 particles in the slow slide at Δx = 1 cm by 2 s, 1 with
-// it; docs/solver.md). Its gate keeps it off wherever the interface is where it should be.
+// it; docs/notes/water_enclosed_by_slide.md). Its gate keeps it off wherever the interface is where it should be.
 double default_interface_separation(const scene::Scene& s) {
   return water_meets_soil_at_an_interface(s) ? d::interface_separation : 0.0;
 }
@@ -218,7 +218,7 @@ double default_interface_separation(const scene::Scene& s) {
 // The drainage of trapped water by default wherever the separation is on: the separation's
 // pushes cancel round a water particle the soil has closed round on every side, and the fine
 // runs (Δx = 1 cm) left 1 (slow slide) and 2 (H1) such particles inside without it, none with
-// it (docs/solver.md).
+// it (docs/notes/water_enclosed_by_slide.md).
 bool default_interface_drainage(const scene::Scene& s) { return scene::interface_drainage_can_act(s.numerics); }
 
 // The consistent stress diffusion by default where a slide is cohesive: the plain form relaxes

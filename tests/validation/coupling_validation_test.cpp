@@ -97,7 +97,7 @@ TEST(InterfaceSeparation, StableHeapStaysPutWithoutItToo) { expect_heap_at_rest(
 
 // ... and it keeps the water out of the slow slide (V8, Δx = 3 cm to 2 s), where the plain
 // interface coupling lets the phases interleave (15 water particles inside at the end, 117 at
-// 1 cm; docs/solver.md), without loading the slide: the front and the trough above it move as
+// 1 cm; docs/notes/water_enclosed_by_slide.md), without loading the slide: the front and the trough above it move as
 // in the plain run while nothing has mixed yet.
 TEST(InterfaceSeparation, KeepsTheWaterOutOfTheSlowSlideWithoutHoldingItBack) {
   const std::vector<std::string> separated = {"resolution.dx=0.03", "run.output_interval=0"};

@@ -67,8 +67,8 @@ TEST(SeepageFastSlide, PermeableGranulateMakesAHellerHagerWaveAndStops) {
 // skeleton of n = 0.4 (its dry density, 1950 − 0.4 · 1000 = 1550 kg/m³) whose pores the water
 // fills, k = 1 mm/s. The pore water's lattice (spacing Δx/√n) meets the open water's at the
 // heap's faces, and the heap creeps where the interface coupling's holds still: 19 mm/s rms at
-// most, its top 6.4 mm lower after 1 s, against 1.2 mm/s (docs/solver.md). Broken once (the
-// water's p∇n pull, and so the skeleton's buoyancy, dropped), it reaches 27 mm/s.
+// most, its top 6.4 mm lower after 1 s, against 1.2 mm/s under the interface coupling. Broken
+// once (the water's p∇n pull, and so the skeleton's buoyancy, dropped), it reaches 27 mm/s.
 TEST(SeepageSubmergedHeap, StableHeapWithWaterInItsPoresStaysNearlyPut) {
   const auto r = run_scene("tests/scenes/submerged_heap.yaml",
                            {"numerics.coupling=COUPLING_SEEPAGE", "slides[0].drucker_prager.porosity=0.4",

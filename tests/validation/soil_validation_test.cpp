@@ -154,7 +154,7 @@ TEST(SoilSlope, SettledStressStartsAStandingSlopeWithoutAJolt) {
 // t = 0.4 s, still flowing. The pressure noise (RMS of each interior particle's pressure minus
 // the mean of its soil neighbours within 1.5Δx, in ρ g H0) is 0.046 with no regularisation and
 // 0.0065 with the Shepard filter every 20 steps (at rest, t = 0.8 s: 0.064, 0.0022, and 0.0012
-// with the diffusion; docs/solver.md).
+// with the diffusion; docs/notes/soil_stress_regularisation.md).
 double pressure_noise(const SceneRun& r) {
   const auto& st = r.sim->particles();
   const auto* x = st.vec(sph::Field::Position);
@@ -220,7 +220,7 @@ TEST(SoilOnWalls, CohesiveBlockSlidesOverACoulombFloorAsARigidBlock) {
 // 0.6904; this run at H0/Δx = 20 leaves 0.726, at 40 the bench gets 0.707). The run-out is
 // checked against a regression band here; its error against Lube et al.'s 1.2a law
 // (L∞ = 0.32 m) and the aluminium-rod law are reported by the benchmark (bench/run.sh soil)
-// and discussed in docs/solver.md.
+// and discussed in docs/notes/v4_column_runout.md.
 TEST(V4ColumnCollapse, CollapsesToRestKeepingThePlateau) {
   const auto r = run_scene("scenes/column_collapse_bui2008.yaml",
                            {"resolution.dx=0.005", "run.end_time=0.6", "run.output_interval=0"}, 2);
@@ -251,7 +251,7 @@ TEST(V4ColumnCollapse, CollapsesToRestKeepingThePlateau) {
 }
 
 // The density floor (soil_density_floor.hpp) holds the thinning tail of a collapsing column:
-// its lead particles thin to 0.53–0.6 ρₛ₀ by 0.15 s (docs/solver.md), so a floor at 0.7 must
+// its lead particles thin to 0.53–0.6 ρₛ₀ by 0.15 s (docs/notes/v4_column_runout.md), so a floor at 0.7 must
 // catch them, and with the floor off they must fall below it (else the test could not fail).
 TEST(SoilDensityFloorInARun, HoldsTheCollapsingColumnsThinningTail) {
   auto lowest_ratio = [](const std::string& floor) {

@@ -113,8 +113,8 @@ TEST(V2MartinMoyce, SurgeFrontFollowsTheExperiment) {
   RecordProperty("max_error", std::to_string(raw.worst));
   RecordProperty("mean_error_release_corrected", std::to_string(released.mean));
   // Measured at this resolution: 6.4 % mean, 9.4 % max as it stands (the fine target, 3 % / 6 %
-  // at 2a/dx ≥ 50, is not met: see docs/solver.md), 3.2 % mean with the release delay (3.2 % at
-  // 2a/dx = 57). Over-damped water (water.viscosity.alpha=1) reads 7.5 % / 13.9 % and 13.3 %
+  // at 2a/dx ≥ 50, is not met: see docs/notes/v2_martin_moyce_front.md), 3.2 % mean with the
+  // release delay (3.2 % at 2a/dx = 57). Over-damped water (water.viscosity.alpha=1) reads 7.5 % / 13.9 % and 13.3 %
   // with the delay: the max bound fails it narrowly, the release-corrected one by far.
   EXPECT_LT(raw.mean, 0.09);
   EXPECT_LT(raw.worst, 0.13);
@@ -123,7 +123,7 @@ TEST(V2MartinMoyce, SurgeFrontFollowsTheExperiment) {
 
 // V3: Buchner (2002) wall pressure at P1, coarse H/dx = 30. P1 is the scene's sensor face
 // (0.07–0.16 m, its top at the experimental sensor's centre; a contested length, see the
-// scene's header and docs/solver.md).
+// scene's header and docs/notes/v3_buchner_p1.md).
 // One coarse run, H/dx = 30, serves both V3 tests.
 const SceneRun& buchner_coarse() {
   static const SceneRun run = run_scene("scenes/dam_break_buchner.yaml", {"resolution.dx=0.02", "run.output_interval=0",
@@ -249,7 +249,7 @@ TEST(V6SolitaryWave, AmplitudeAndCelerity) {
 // of their repeats (its 97.5 % and 2.5 % curves pass 0.1 at 2.433 and 2.487), each with 0.03
 // for the coarse spacing. Measured here: 2.451 at both; 2.416 and 2.419 at H/dx = 60
 // (bench/v11_lobovsky.py). Over-damped water (`water.viscosity.alpha=1`) has not arrived yet.
-// The front's speed and the plateau are reported by the bench, not gated (docs/solver.md).
+// The front's speed and the plateau are reported by the bench, not gated (docs/notes/v11_lobovsky.md).
 TEST(V11Lobovsky, SurgeReachesTheWallWhenTheExperimentsDoes) {
   const auto r = run_scene("scenes/dam_break_lobovsky.yaml", {"resolution.dx=0.01", "run.end_time=0.5",
                                                              "run.output_interval=0"});
