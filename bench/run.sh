@@ -6,7 +6,9 @@
 #                                # threads with the ratio to DualSPHysics, the fast slide under both
 #                                # couplings, the README main job's simulation, cost from 10 k to 1 M
 #                                # particles and bytes per particle, portable and native builds side
-#                                # by side (about 25 minutes on 2 cores); --quick for a smoke check
+#                                # by side (about 25 minutes on 2 cores); --quick for a smoke check;
+#                                # --baseline OLD/landslide-solve runs a previous build in turn with this
+#                                # one (4 minutes more), for a speed-up read in the same hour
 #   bash bench/run.sh water      # the water benchmarks (speed vs error on V1, V2 and V3's wall
 #                                # pressure at 3 resolutions each, throughput and memory; about 27 minutes)
 #   bash bench/run.sh v6         # V6, the solitary wave's crest loss and celerity at h/dx = 13 and 25

@@ -9,10 +9,12 @@ when given, the release-native build side by side, with the previous run's figur
     coupling, over its first 0.3 s (impact included);
   * the README main job's simulation (the same slide to t = 1.6 s), wall time;
   * cost against particle count (the reference case from 10 k to 1 M particles, a fixed number of
-    steps each) and bytes per particle (slope of peak RSS).
+    steps each) and bytes per particle (slope of peak RSS);
+  * with --baseline, a previous build and this one run in turn on the reference case and the seepage
+    slide: these machines' speed drifts by up to a third between hours, so a speed-up is read so.
 
   /usr/bin/python3 bench/throughput.py --solver build/release/solver/landslide-solve
-      [--native build/release-native/solver/landslide-solve] [--quick]
+      [--native build/release-native/solver/landslide-solve] [--baseline OLD/landslide-solve] [--quick]
 """
 import argparse
 import datetime
@@ -73,10 +75,32 @@ def measure(solver, quick, work, tag):
     return r
 
 
+def in_turn(baseline, solver, quick, work):
+    """The reference dam break and the seepage slide, a previous build and this one run in turn, twice
+    each: a speed-up read within minutes, which a table against last time's figures cannot give on
+    machines whose speed drifts between hours."""
+    end = "run.end_time=0.05" if quick else "run.end_time=0.3"
+    cases = {"reference_2": (REFERENCE, [end, "run.output_interval=0"]),
+             "slide_seepage": (SLIDE, SEEPAGE + ["run.end_time=0.1" if quick else "run.end_time=0.3",
+                                                 "run.output_interval=0"])}
+    out = {}
+    for key, (scene, overrides) in cases.items():
+        rates = {"baseline": [], "this": []}
+        for rep in range(2):
+            for which, binary in (("baseline", baseline), ("this", solver)):
+                s = run_solver(binary, scene, overrides, 2, work, f"turn_{key}_{which}_{rep}")
+                rates[which].append(s["particle_steps_per_second"])
+        out[key] = rates
+        print(f"in turn {key}: baseline {[f'{x / 1e6:.2f}' for x in rates['baseline']]}, this build "
+              f"{[f'{x / 1e6:.2f}' for x in rates['this']]} M particle-steps/s", flush=True)
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--solver", required=True, help="the portable (release preset) landslide-solve")
     ap.add_argument("--native", help="the release-native preset's landslide-solve")
+    ap.add_argument("--baseline", help="a previous build's portable landslide-solve, run in turn with --solver")
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args()
     previous = load_previous("throughput.json")
@@ -86,6 +110,8 @@ def main():
     report["builds"]["portable"] = measure(args.solver, args.quick, work, "portable")
     if args.native:
         report["builds"]["native"] = measure(args.native, args.quick, work, "native")
+    if args.baseline:
+        report["in_turn"] = in_turn(args.baseline, args.solver, args.quick, work)
     os.makedirs(RESULTS, exist_ok=True)
     if not args.quick:
         with open(os.path.join(RESULTS, "throughput.json"), "w") as f:
@@ -140,6 +166,15 @@ def markdown(r, prev):
     for k, s in enumerate(first):
         rates = " | ".join(f"{r['builds'][b]['sizes'][k]['particle_steps_per_second'] / 1e6:.2f}" for b in builds)
         lines.append(f"| {s['dx']} | {s['particles']} | {rates} | {s['max_rss_kb'] / 1024:.0f} |")
+    if r.get("in_turn"):
+        lines += ["", "A previous build (`--baseline`, portable) and this one run in turn, twice each (M particle-steps/s, "
+                  "2 threads): the speed-up this build brings, read within minutes.", "",
+                  "| case | baseline | this build | speed-up (means) |", "|---|---|---|---|"]
+        for key, label in (("reference_2", "reference dam break, t ≤ 0.3 s"), ("slide_seepage", "fast slide, seepage, t ≤ 0.3 s")):
+            t = r["in_turn"][key]
+            mean = {k: sum(v) / len(v) for k, v in t.items()}
+            lines.append(f"| {label} | {', '.join(f'{x / 1e6:.2f}' for x in t['baseline'])} | "
+                         f"{', '.join(f'{x / 1e6:.2f}' for x in t['this'])} | {mean['this'] / mean['baseline']:.2f} |")
     return "\n".join(lines) + "\n"
 
 
