@@ -1,8 +1,8 @@
 #pragma once
 // Cell-linked neighbour grid: cells over a padded box, searched `span` cells deep so that
-// span · cell edge ≥ the kernel support; each step a counting sort lists particle indices by
-// cell, and interaction loops walk the (2·span + 1)^D neighbouring cells' index ranges (the
-// soil's loops do; the water's use the Verlet lists built on it, neighbour_lists.hpp). The
+// span · cell edge ≥ the reach wanted; a counting sort lists particle indices by cell, and a
+// walk visits the (2·span + 1)^D neighbouring cells' index ranges. The run's pair loops use the
+// Verlet lists built on it (neighbour_lists.hpp); a probe may walk a grid of its own. The
 // cells of a row are consecutive in the sorted list, so each row is one contiguous range.
 #include <algorithm>
 #include <cmath>

@@ -54,14 +54,15 @@ TEST(SeepageCoupling, AWaterSoilPairPushesTheWaterOutAlongGradNAndItsForcesCance
   const double df = SeepageCoupling::drag_factor(1.0e6, vol_s, w, rho_bar, 0.5);
   EXPECT_NEAR(df, -0.5 * 4.0e-4 * 1.0e6 * 1000.0 / 600.0, 1e-9);  // −333.3 1/s: against the slip
   const sph::Vec<2> a_water = pf * x_is + df * v_is;
-  // The soil's side, as soil_rates writes it: (m_w/mₛ)(pf x_si + df v_si) with the same factors.
+  // The soil's side, as interactions/soil_water.hpp writes it: (m_w/mₛ)(pf x_si + df v_si) with
+  // the same factors.
   const sph::Vec<2> a_soil = (kWater.water_mass / m_s) * (pf * (-x_is) + df * (-v_is));
   EXPECT_NEAR((kWater.water_mass * a_water + m_s * a_soil).norm(), 0.0, 1e-12);
 }
 
 // A soil particle (n = 0.4, ρ̄ₛ = 1590) amid pore water on its Δx/√n lattice at the pressure
 // ρ_w g (1 − y) and the partial density n ρ_w: the reactions of the water's p∇n pulls, summed as
-// soil_rates sums them, are its buoyancy −(1 − n)∇p/ρ̄ₛ = 0.6 · 9810/1590 = 3.70 m/s² upwards,
+// the soil's pass sums them, are its buoyancy −(1 − n)∇p/ρ̄ₛ = 0.6 · 9810/1590 = 3.70 m/s² upwards,
 // once (a second −∇((1 − n) p) term on top once doubled it). The lattice is coarse for the
 // kernel (spacing 1.22 h), so one position gets 0.9 to 2.5 times that; averaged over where the
 // particle may sit in a lattice cell, the sum becomes the kernel's integral and the exact value.
