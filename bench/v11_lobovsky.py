@@ -13,7 +13,7 @@ t* = t·sqrt(g/H) and p* = p/(ρgH):
     range of peaks, and the share of the plateau's samples inside the band.
 Data and provenance: tests/data/LOBOVSKY_2014.md. Writes bench/results/v11_lobovsky.{json,md,png}.
 
-  bash bench/run.sh v11 [--quick]      # --quick: H/dx = 30 only
+  bash bench/run.sh v11 [--quick]      # --quick: H/dx = 30 only, printed, the results left alone
 """
 import json
 import os
@@ -168,13 +168,15 @@ def main():
               f"{b['impact']:.3f}, peak {b['first_peak']:.2f}, plateau {b['plateau']:.3f} "
               f"({100 * b['plateau_inside_band']:.0f} % inside the band) ({s['wall_seconds']:.0f} s)", flush=True)
     report["runs"] = rows
+    lines = markdown(report, previous)
+    print("\n".join(lines))
+    if args.quick:
+        return  # a smoke check of the bench: the committed results stay
     with open(os.path.join(RESULTS, "v11_lobovsky.json"), "w") as f:
         json.dump(report, f, indent=2)
-    lines = markdown(report, previous)
     with open(os.path.join(RESULTS, "v11_lobovsky.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     plot(series, os.path.join(RESULTS, "v11_lobovsky.png"))
-    print("\n".join(lines))
 
 
 if __name__ == "__main__":
