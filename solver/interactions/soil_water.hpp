@@ -62,6 +62,7 @@ struct SoilWaterSeepage {
     const sim::SoilMaterial& mat = *s.mat;
     const std::size_t i = s.i;
     const double vol_i = mat.mass / s.rho;
+    const double scale = seepage->water_mass / mat.mass;
     sph::for_each_within<D>(partners, x, s.x, support2, [&](std::size_t j, const sph::Vec<D>& xij, double r2) {
       const double r = std::sqrt(r2);
       const sph::Vec<D> vij = s.v - v[j];
@@ -69,7 +70,7 @@ struct SoilWaterSeepage {
       const double beta = seepage->beta(mat.seepage, porosity[i], vij.norm());
       const double relax = physics::SeepageCoupling::relaxation(dt * (drag[i] + drag[j]));
       const double df = physics::SeepageCoupling::drag_factor(beta, vol_i, kernel.w(r), rho[j], relax);
-      acc += (seepage->water_mass / mat.mass) * (pf * xij + df * vij);
+      acc += scale * (pf * xij + df * vij);
     });
     out = acc;
   }
